@@ -1,0 +1,111 @@
+cmake_minimum_required(VERSION 3.25)
+project(tava VERSION 0.1.0 LANGUAGES CXX)
+
+# Build options. Each target in the Makefile picks a combination of these.
+option(TAVA_WERROR "Treat compiler warnings as errors (CI)" OFF)
+option(TAVA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TAVA_BUILD_BENCH "Build the Google Benchmark suite in bench/" ON)
+option(TAVA_BUILD_FUZZ "Build libFuzzer targets in fuzz/ (needs clang)" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(octomap REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(GTest REQUIRED)
+
+add_library(tava_warnings INTERFACE)
+target_compile_options(tava_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                               -Wno-sign-conversion -Wnon-virtual-dtor)
+if(TAVA_WERROR)
+  target_compile_options(tava_warnings INTERFACE -Werror)
+endif()
+
+if(TAVA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(TAVA_BUILD_FUZZ)
+  # Every translation unit gets coverage instrumentation; the fuzz targets add the driver.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# libtava: every src/<module>/*.cpp that is not a test. Modules are folders, not libraries,
+# so new units need no CMake edits; the module rules are checked by scripts/check-layering.
+file(GLOB_RECURSE TAVA_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+list(FILTER TAVA_SOURCES EXCLUDE REGEX "_test\\.cpp$")
+add_library(tava STATIC ${TAVA_SOURCES})
+target_include_directories(tava PUBLIC include PRIVATE src)
+target_link_libraries(tava
+  PUBLIC Eigen3::Eigen
+  PRIVATE tava_warnings yaml-cpp nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog
+          ${OCTOMAP_LIBRARIES} OpenMP::OpenMP_CXX)
+target_include_directories(tava SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_compile_definitions(tava PUBLIC EIGEN_MPL2_ONLY)
+
+# The command line: apps/tava/*.cpp, one file per subcommand.
+file(GLOB TAVA_APP_SOURCES CONFIGURE_DEPENDS apps/tava/*.cpp)
+add_executable(tava_cli ${TAVA_APP_SOURCES})
+set_target_properties(tava_cli PROPERTIES OUTPUT_NAME tava)
+target_link_libraries(tava_cli PRIVATE tava tava_warnings CLI11::CLI11 nlohmann_json::nlohmann_json
+                                       fmt::fmt spdlog::spdlog)
+
+# Tests: one GoogleTest executable per module, from src/<module>/*_test.cpp.
+enable_testing()
+include(GoogleTest)
+file(GLOB TAVA_MODULE_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/src/*)
+foreach(module_dir ${TAVA_MODULE_DIRS})
+  if(NOT IS_DIRECTORY ${module_dir})
+    continue()
+  endif()
+  get_filename_component(module ${module_dir} NAME)
+  file(GLOB module_tests CONFIGURE_DEPENDS ${module_dir}/*_test.cpp)
+  if(NOT module_tests)
+    continue()
+  endif()
+  add_executable(tava_${module}_test ${module_tests})
+  target_include_directories(tava_${module}_test PRIVATE src)
+  target_include_directories(tava_${module}_test SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+  target_link_libraries(tava_${module}_test PRIVATE tava tava_warnings GTest::gtest_main GTest::gmock
+                        nlohmann_json::nlohmann_json yaml-cpp ${OCTOMAP_LIBRARIES})
+  target_compile_definitions(tava_${module}_test PRIVATE
+    TAVA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    TAVA_CLI_PATH="$<TARGET_FILE:tava_cli>")
+  add_dependencies(tava_${module}_test tava_cli)
+  gtest_discover_tests(tava_${module}_test WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                       DISCOVERY_TIMEOUT 60)
+endforeach()
+
+if(TAVA_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB TAVA_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+  if(TAVA_BENCH_SOURCES)
+    add_executable(tava_bench ${TAVA_BENCH_SOURCES})
+    target_include_directories(tava_bench PRIVATE src)
+    target_link_libraries(tava_bench PRIVATE tava tava_warnings benchmark::benchmark
+                          nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+  endif()
+endif()
+
+if(TAVA_BUILD_FUZZ)
+  file(GLOB TAVA_FUZZ_SOURCES CONFIGURE_DEPENDS fuzz/*_fuzz.cpp)
+  foreach(fuzz_source ${TAVA_FUZZ_SOURCES})
+    get_filename_component(fuzz_name ${fuzz_source} NAME_WE)
+    add_executable(${fuzz_name} ${fuzz_source})
+    target_include_directories(${fuzz_name} PRIVATE src)
+    target_link_libraries(${fuzz_name} PRIVATE tava -fsanitize=fuzzer)
+  endforeach()
+endif()
