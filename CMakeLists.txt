@@ -44,7 +44,7 @@ if(TAVA_BUILD_FUZZ)
 endif()
 
 # libtava: every src/<module>/*.cpp that is not a test. Modules are folders, not libraries,
-# so new units need no CMake edits; the module rules are checked by scripts/check-layering.
+# so new units need no CMake edits; the module rules are checked by scripts/check_layering.py.
 file(GLOB_RECURSE TAVA_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER TAVA_SOURCES EXCLUDE REGEX "_test\\.cpp$")
 add_library(tava STATIC ${TAVA_SOURCES})
@@ -58,6 +58,7 @@ target_compile_definitions(tava PUBLIC EIGEN_MPL2_ONLY)
 
 # The command line: apps/tava/*.cpp, one file per subcommand.
 file(GLOB TAVA_APP_SOURCES CONFIGURE_DEPENDS apps/tava/*.cpp)
+list(FILTER TAVA_APP_SOURCES EXCLUDE REGEX "_test\\.cpp$")
 add_executable(tava_cli ${TAVA_APP_SOURCES})
 set_target_properties(tava_cli PROPERTIES OUTPUT_NAME tava)
 target_link_libraries(tava_cli PRIVATE tava tava_warnings CLI11::CLI11 nlohmann_json::nlohmann_json
@@ -82,12 +83,34 @@ foreach(module_dir ${TAVA_MODULE_DIRS})
   target_link_libraries(tava_${module}_test PRIVATE tava tava_warnings GTest::gtest_main GTest::gmock
                         nlohmann_json::nlohmann_json yaml-cpp ${OCTOMAP_LIBRARIES})
   target_compile_definitions(tava_${module}_test PRIVATE
-    TAVA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-    TAVA_CLI_PATH="$<TARGET_FILE:tava_cli>")
-  add_dependencies(tava_${module}_test tava_cli)
+    TAVA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   gtest_discover_tests(tava_${module}_test WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
                        DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# The command line's contract (exit codes, output keys, files), run as a user would.
+file(GLOB TAVA_APP_TESTS CONFIGURE_DEPENDS apps/tava/*_test.cpp)
+add_executable(tava_cli_test ${TAVA_APP_TESTS})
+target_include_directories(tava_cli_test PRIVATE src)
+target_link_libraries(tava_cli_test PRIVATE tava tava_warnings GTest::gtest_main
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(tava_cli_test PRIVATE
+  TAVA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  TAVA_CLI_PATH="$<TARGET_FILE:tava_cli>")
+add_dependencies(tava_cli_test tava_cli)
+gtest_discover_tests(tava_cli_test WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                     DISCOVERY_TIMEOUT 60)
+
+# Exported fields against independent references computed by SciPy/NumPy.
+find_program(TAVA_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(TAVA_SYSTEM_PYTHON)
+  add_test(NAME cli_export_matches_scipy
+           COMMAND ${TAVA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_export.py
+                   --tava $<TARGET_FILE:tava_cli> --work ${CMAKE_CURRENT_BINARY_DIR}/check-export
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME module_rules
+           COMMAND ${TAVA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layering.py)
+endif()
 
 if(TAVA_BUILD_BENCH)
   find_package(benchmark REQUIRED)

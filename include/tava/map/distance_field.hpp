@@ -15,7 +15,9 @@ struct DistanceFieldConfig {
 
 // Squared distance, in voxel units, from each voxel centre to the nearest voxel with
 // occupied[index] != 0; C-order grid of `dims`. Voxels outside the grid count as free, so a
-// grid without any occupied voxel yields +infinity everywhere.
+// grid without any occupied voxel yields +infinity everywhere. Exact for distances below 4096
+// voxels (float holds whole numbers to 2^24). Throws std::invalid_argument when `occupied`
+// does not have dims' voxel count or config.threads is negative.
 std::vector<float> squared_distance_transform(const std::vector<std::uint8_t>& occupied,
                                               const Index3& dims,
                                               const DistanceFieldConfig& config = {});

@@ -18,6 +18,10 @@ struct OccupiedCube {
 // malformed or hostile file, or one whose tree is not an occupancy OcTree.
 std::vector<OccupiedCube> read_octomap(const std::string& path);
 
+// The same from bytes in memory; `source` names them in errors. `format` is "bt" or "ot".
+std::vector<OccupiedCube> parse_octomap(const std::string& bytes, const std::string& format,
+                                        const std::string& source);
+
 // Fills every voxel whose cube overlaps an occupied leaf with `id` (leaves coarser than the
 // map fill several voxels; finer ones fill the voxel they sit in); returns the count.
 std::size_t rasterize_cubes(const std::vector<OccupiedCube>& cubes, ObjectId id, VoxelMap& map);

@@ -20,7 +20,8 @@ std::vector<Vec3> sphere_directions(int count);
 // For each free voxel: the mean, over the config's directions, of the free length of a ray
 // from the voxel centre, stopping at the first occupied voxel, the map's boundary never
 // stopping it (outside is free), capped at max_range. Occupied voxels get 0. The paper uses
-// this mean isovist length as its visibility risk element.
+// this mean isovist length as its visibility risk element. Throws std::invalid_argument on a
+// ray_count below 1, a negative or non-finite max_range, or negative threads.
 ScalarField compute_visibility_field(const VoxelMap& map, const VisibilityConfig& config = {});
 
 }  // namespace tava

@@ -18,6 +18,7 @@ struct MapFileSource {
   std::string resolved_path;         // the path to open
   std::string format;                // "bt", "ot", "pcd" or "ply" (from the extension)
   Vec3 offset = Vec3::Zero();        // added to every point of the file, metres
+  int line = 0;                      // where the file is named, for error messages
 };
 
 // One named object of the map: a primitive or a file.
@@ -39,6 +40,7 @@ struct MapSpec {
 struct UgvSpec {
   PlanarPose start;                  // where the UGV stands, on the ground
   Vec3 reel_offset = Vec3::Zero();   // tether reel (centre of the landing platform), UGV frame
+  int line = 0;                      // where the UGV is defined, for error messages
   Vec3 reel_position() const { return start.to_world(reel_offset); }
 };
 

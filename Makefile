@@ -1,0 +1,76 @@
+# tava: every target installs what is missing (scripts/setup) and builds what it needs, so
+# each works alone on a fresh machine.
+BUILD       ?= build
+ASAN_BUILD  ?= build-asan
+FUZZ_BUILD  ?= build-fuzz
+JOBS        ?= $(shell nproc)
+GENERATOR   := -G Ninja
+PYTHON      := /usr/bin/python3
+DEMO_OUT    ?= out
+SOURCES      = $(shell git ls-files '*.cpp' '*.hpp' 2>/dev/null || find include src apps bench fuzz -name '*.[ch]pp')
+
+.PHONY: all setup build build-asan test test-release test-asan demo bench format format-check \
+        lint fuzz clean
+
+all: build
+
+setup:
+	@scripts/setup
+
+# Release build with warnings as errors, as CI builds it.
+build: setup
+	@cmake -S . -B $(BUILD) $(GENERATOR) -DCMAKE_BUILD_TYPE=Release -DTAVA_WERROR=ON >/dev/null
+	@cmake --build $(BUILD) -j$(JOBS)
+
+# The test suites again under AddressSanitizer and UndefinedBehaviorSanitizer (-O1: quick to
+# build, quick enough to run).
+build-asan: setup
+	@cmake -S . -B $(ASAN_BUILD) $(GENERATOR) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+	  -DTAVA_SANITIZE=ON -DTAVA_WERROR=ON -DTAVA_BUILD_BENCH=OFF >/dev/null
+	@cmake --build $(ASAN_BUILD) -j$(JOBS)
+
+test-release: build
+	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+
+test-asan: build-asan
+	@cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j$(JOBS)
+
+# What CI runs: every suite, in the release build and under the sanitizers.
+test: test-release test-asan
+
+demo: build
+	@mkdir -p $(DEMO_OUT)
+	@$(BUILD)/tava map info --scenario scenarios/indoor-mockup.yaml --out $(DEMO_OUT)/indoor-mockup-info.json
+	@$(BUILD)/tava map render --scenario scenarios/indoor-mockup.yaml --out $(DEMO_OUT)/indoor-mockup.svg
+	@$(BUILD)/tava map render --scenario scenarios/indoor-mockup.yaml --field distance --z 1.0 \
+	  --out $(DEMO_OUT)/indoor-mockup-distance-1m.svg
+	@$(PYTHON) scripts/demo_summary.py $(DEMO_OUT)/indoor-mockup-info.json
+	@echo "The map's picture:     $(DEMO_OUT)/indoor-mockup.svg"
+	@echo "Distance slice at 1 m: $(DEMO_OUT)/indoor-mockup-distance-1m.svg"
+	@echo "Full map info (JSON):  $(DEMO_OUT)/indoor-mockup-info.json"
+
+# Benchmarks (not tests): writes docs/performance.md, each kernel beside its reference.
+bench: build
+	@mkdir -p $(DEMO_OUT)
+	@TAVA_BENCH_EDT_GRID=$(DEMO_OUT)/edt-grid.npy $(BUILD)/tava_bench \
+	  --benchmark_out=$(DEMO_OUT)/bench.json --benchmark_out_format=json
+	@$(PYTHON) scripts/bench_report.py --bench $(DEMO_OUT)/bench.json \
+	  --edt-grid $(DEMO_OUT)/edt-grid.npy --out docs/performance.md
+	@echo "wrote docs/performance.md"
+
+format: setup
+	@clang-format -i $(SOURCES)
+
+format-check: setup
+	@clang-format --dry-run --Werror $(SOURCES)
+
+lint: build
+	@run-clang-tidy -quiet -p $(BUILD) -j$(JOBS) '$(CURDIR)/(src|apps|bench)/.*\.cpp$$'
+
+# Each libFuzzer target for FUZZ_SECONDS (default 30) over its seed corpus.
+fuzz: setup
+	@FUZZ_BUILD=$(FUZZ_BUILD) scripts/fuzz
+
+clean:
+	@rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) $(DEMO_OUT)

@@ -1,0 +1,62 @@
+// What the subcommands share: loading a scenario's map, writing results, exit codes.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <stdexcept>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "tava/map/scalar_field.hpp"
+#include "tava/map/voxel_map.hpp"
+#include "tava/render/map_picture.hpp"
+#include "tava/scenario/scenario.hpp"
+
+namespace tava::cli {
+
+// A command line that parsed but asks for something impossible (exit code 2).
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A subcommand and what it does once its options are parsed; returns the exit code.
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+using CommandList = std::vector<Command>;
+
+// Each subcommand file registers itself under its parent.
+void add_map_info(CLI::App& map_command, CommandList& commands);
+void add_map_export(CLI::App& map_command, CommandList& commands);
+void add_map_render(CLI::App& map_command, CommandList& commands);
+
+// A scenario with its map built, and how long each step took.
+struct LoadedMap {
+  Scenario scenario;
+  VoxelMap map;
+  double load_ms = 0.0;
+  double build_ms = 0.0;
+};
+LoadedMap load_map(const std::string& scenario_path);
+
+// The fields `tava map` offers.
+enum class FieldName { kOccupancy, kDistance, kVisibility };
+const std::map<std::string, FieldName>& field_names();
+
+// Computes a distance or visibility field with the scenario's settings, logging progress;
+// `elapsed_ms` receives the time it took.
+ScalarField compute_field(FieldName field, const LoadedMap& loaded, double& elapsed_ms);
+
+// Writes `result` as indented JSON to `out_path`, or to stdout when the path is empty.
+void write_json(const nlohmann::json& result, const std::string& out_path);
+
+// The UGV, reel and tasks of a scenario, for pictures.
+MapMarkers markers_of(const Scenario& scenario);
+
+// Milliseconds since `start` on the steady clock.
+double milliseconds_since(std::chrono::steady_clock::time_point start);
+
+}  // namespace tava::cli

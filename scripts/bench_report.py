@@ -1,0 +1,135 @@
+#!/usr/bin/env python3
+"""Writes docs/performance.md from a Google Benchmark JSON run, timing SciPy in the same run.
+
+Each row sets a tava kernel beside its reference (a slow, obviously correct implementation
+in the same binary, or SciPy on the very same input) and gives the ratio. Targets come from
+the design's performance table. Uses Debian's python3-numpy and python3-scipy.
+"""
+import argparse
+import datetime
+import json
+import platform
+import subprocess
+import time
+
+# (label, case, fast benchmark, reference benchmark or "scipy-edt", metric, target text,
+#  predicate on the ratio reference/fast or on the fast figure)
+ROWS = [
+    ("exact EDT", "128³, 2 % random obstacles, 1 thread",
+     "BM_DistanceField128/threads:1", "scipy-edt", "time", "≥ 4× faster than SciPy",
+     lambda ratio, fast: ratio >= 4.0),
+    ("exact EDT (vs brute force)", "24³, 2 % random obstacles, 1 thread",
+     "BM_DistanceField24", "BM_DistanceFieldBruteForce24", "time", "(correctness reference)",
+     None),
+    ("line of sight", "random rays of ≤ 100 cells, 1 thread",
+     "BM_RayCast", "BM_RayCastReference", "rays", "≥ 4 M rays/s",
+     lambda ratio, fast: fast >= 4e6),
+    ("visibility field", "indoor scenario at 0.1 m, 64 directions",
+     "BM_VisibilityField", "BM_VisibilityFieldNaive", "time", "≥ 10× faster than naive",
+     lambda ratio, fast: ratio >= 10.0),
+]
+
+
+def time_scipy_edt(grid_path: str, repeats: int = 5) -> float:
+    """Best-of wall time, in seconds, of scipy's exact EDT on the grid the benchmark wrote."""
+    import numpy as np
+    from scipy import ndimage
+    occupancy = np.load(grid_path)
+    free = occupancy == 0  # scipy measures from non-zero elements to the nearest zero
+    best = float("inf")
+    for _ in range(repeats):
+        start = time.perf_counter()
+        ndimage.distance_transform_edt(free)
+        best = min(best, time.perf_counter() - start)
+    return best
+
+
+def seconds_per_iteration(run: dict) -> float:
+    scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[run["time_unit"]]
+    return run["real_time"] * scale
+
+
+def format_seconds(seconds: float) -> str:
+    if seconds >= 1.0:
+        return f"{seconds:.2f} s"
+    if seconds >= 1e-3:
+        return f"{seconds * 1e3:.1f} ms"
+    return f"{seconds * 1e6:.1f} µs"
+
+
+def cpu_name() -> str:
+    try:
+        for line in subprocess.run(["lscpu"], capture_output=True, text=True).stdout.splitlines():
+            if line.startswith("Model name:"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown CPU"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--bench", required=True, help="Google Benchmark JSON output")
+    parser.add_argument("--edt-grid", required=True, help="NPY occupancy the EDT bench used")
+    parser.add_argument("--out", required=True)
+    args = parser.parse_args()
+
+    with open(args.bench, encoding="utf-8") as handle:
+        report = json.load(handle)
+    runs = {run["name"]: run for run in report["benchmarks"] if run.get("run_type") != "aggregate"}
+    scipy_seconds = time_scipy_edt(args.edt_grid)
+
+    lines = [
+        "# Performance",
+        "",
+        "Written by `make bench` (do not edit by hand). Each tava kernel is measured beside its",
+        "reference in the same run on the same input; the ratio is reference time / tava time.",
+        "Benchmarks are not tests: no test asserts a time.",
+        "",
+        f"- machine: {cpu_name()}, {report['context'].get('num_cpus', '?')} CPUs; "
+        f"run {datetime.datetime.now().strftime('%Y-%m-%d %H:%M')}",
+        f"- build: {report['context'].get('library_build_type', '?')} Google Benchmark, "
+        "tava built by `make build` (Release, -O3)",
+        "",
+        "| kernel | case | tava | reference | ratio | target | met |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for label, case, fast_name, reference_name, metric, target, predicate in ROWS:
+        fast = runs.get(fast_name)
+        if fast is None:
+            lines.append(f"| {label} | {case} | (benchmark {fast_name} missing) | | | {target} | |")
+            continue
+        fast_seconds = seconds_per_iteration(fast)
+        if reference_name == "scipy-edt":
+            reference_seconds = scipy_seconds
+            reference_text = f"SciPy {format_seconds(reference_seconds)}"
+        else:
+            reference = runs[reference_name]
+            reference_seconds = seconds_per_iteration(reference)
+            reference_text = format_seconds(reference_seconds)
+        ratio = reference_seconds / fast_seconds
+        if metric == "rays":
+            fast_figure = fast["items_per_second"]
+            fast_text = f"{fast_figure / 1e6:.2f} M rays/s"
+            reference_text = f"{runs[reference_name]['items_per_second'] / 1e6:.2f} M rays/s"
+        else:
+            fast_figure = fast_seconds
+            fast_text = format_seconds(fast_seconds)
+        met = "" if predicate is None else ("yes" if predicate(ratio, fast_figure) else "**no**")
+        lines.append(f"| {label} | {case} | {fast_text} | {reference_text} | {ratio:.1f}× | "
+                     f"{target} | {met} |")
+
+    lines += ["", "## All benchmark runs", "", "| benchmark | time per iteration | items/s |",
+              "|---|---|---|"]
+    for name, run in runs.items():
+        items = run.get("items_per_second")
+        items_text = f"{items / 1e6:.2f} M" if items else ""
+        lines.append(f"| {name} | {format_seconds(seconds_per_iteration(run))} | {items_text} |")
+    lines += ["", f"SciPy `distance_transform_edt` on the same 128³ grid: "
+              f"{format_seconds(scipy_seconds)} (best of 5).", ""]
+    with open(args.out, "w", encoding="utf-8") as handle:
+        handle.write("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
