@@ -29,7 +29,7 @@ int run_map_info(const MapInfoOptions& options) {
   double visibility_ms = 0.0;
   const ScalarField distance = compute_field(FieldName::kDistance, loaded, distance_ms);
   auto start = std::chrono::steady_clock::now();
-  const InflatedMask inflated = inflate_obstacles(distance, loaded.scenario.uav.radius);
+  const InflatedMask inflated = inflate_obstacles(loaded.map, distance, loaded.scenario.uav.radius);
   const double inflation_ms = milliseconds_since(start);
   const ScalarField visibility = compute_field(FieldName::kVisibility, loaded, visibility_ms);
 

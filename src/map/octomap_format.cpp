@@ -5,8 +5,8 @@
 #include <optional>
 #include <vector>
 
-#include "map/line_reader.hpp"
-#include "map/number_text.hpp"
+#include "tava/io/line_reader.hpp"
+#include "tava/io/number_text.hpp"
 #include "tava/core/error.hpp"
 
 namespace tava {

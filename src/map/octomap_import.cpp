@@ -12,8 +12,8 @@
 #include <octomap/AbstractOcTree.h>
 #include <octomap/OcTree.h>
 
-#include "map/file_bytes.hpp"
-#include "map/number_text.hpp"
+#include "tava/io/file_bytes.hpp"
+#include "tava/io/number_text.hpp"
 #include "map/octomap_format.hpp"
 #include "tava/core/error.hpp"
 

@@ -6,9 +6,9 @@
 #include <optional>
 #include <unordered_set>
 
-#include "map/line_reader.hpp"
+#include "tava/io/line_reader.hpp"
 #include "map/lzf.hpp"
-#include "map/number_text.hpp"
+#include "tava/io/number_text.hpp"
 #include "map/scalar_type.hpp"
 #include "tava/core/error.hpp"
 

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <optional>
 
-#include "map/line_reader.hpp"
-#include "map/number_text.hpp"
+#include "tava/io/line_reader.hpp"
+#include "tava/io/number_text.hpp"
 #include "map/scalar_type.hpp"
 #include "tava/core/error.hpp"
 

@@ -1,7 +1,7 @@
 #include "tava/map/point_cloud.hpp"
 
-#include "map/file_bytes.hpp"
-#include "map/number_text.hpp"
+#include "tava/io/file_bytes.hpp"
+#include "tava/io/number_text.hpp"
 #include "map/pcd_reader.hpp"
 #include "map/ply_reader.hpp"
 #include "tava/core/error.hpp"

@@ -3,7 +3,7 @@
 #include <bit>
 #include <cstdint>
 
-#include "map/number_text.hpp"
+#include "tava/io/number_text.hpp"
 
 namespace tava {
 namespace {

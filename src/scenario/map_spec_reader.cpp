@@ -7,7 +7,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "map/file_bytes.hpp"
+#include "tava/io/file_bytes.hpp"
 #include "tava/core/angles.hpp"
 #include "tava/map/grid_geometry.hpp"
 

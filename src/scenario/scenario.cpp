@@ -6,7 +6,7 @@
 #include <functional>
 #include <map>
 
-#include "map/file_bytes.hpp"
+#include "tava/io/file_bytes.hpp"
 #include "scenario/map_spec_reader.hpp"
 #include "scenario/yaml_document.hpp"
 #include "scenario/yaml_reader.hpp"

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <string>
 
-#include "map/file_bytes.hpp"
+#include "tava/io/file_bytes.hpp"
 #include "scenario/scenario_test_support.hpp"
 #include "scenario/yaml_document.hpp"
 #include "tava/core/error.hpp"

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "map/number_text.hpp"
+#include "tava/io/number_text.hpp"
 #include "tava/core/error.hpp"
 
 namespace tava {

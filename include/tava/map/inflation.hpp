@@ -6,6 +6,7 @@
 
 #include "tava/map/grid_geometry.hpp"
 #include "tava/map/scalar_field.hpp"
+#include "tava/map/voxel_map.hpp"
 
 namespace tava {
 
@@ -16,8 +17,13 @@ struct InflatedMask {
   std::size_t blocked_count() const;
 };
 
-// Every voxel whose centre lies within `radius` metres of an occupied voxel centre (distance
-// <= radius), obstacles included. Throws std::invalid_argument on a negative radius.
-InflatedMask inflate_obstacles(const ScalarField& distance, double radius);
+// Every voxel where a sphere of `radius` metres centred on the voxel centre touches or
+// overlaps the cube of an occupied voxel: where the UAV's centre may not be. This is exact for
+// the cubes, not the centre-to-centre distance, which would let a sphere of radius 0.3 m sit
+// 0.4 m from an obstacle voxel's centre, 0.2 m from its face, on a 0.4 m grid.
+// `distance` is the map's distance field (compute_distance_field); it settles most voxels, and
+// the rest are tested against the occupied voxels around them. Throws std::invalid_argument on
+// a negative or NaN radius or a field that is not on the map's grid.
+InflatedMask inflate_obstacles(const VoxelMap& map, const ScalarField& distance, double radius);
 
 }  // namespace tava

@@ -1,4 +1,4 @@
-#include "map/number_text.hpp"
+#include "tava/io/number_text.hpp"
 
 #include <charconv>
 #include <cstdio>

@@ -1,4 +1,4 @@
-// Line-by-line reading of a text header (or text data) with line numbers, for every map
+// Line-by-line reading of a text header (or text data) with line numbers, for every
 // reader, so each reports "file:line: what is wrong" the same way.
 #pragma once
 

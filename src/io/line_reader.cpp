@@ -1,4 +1,4 @@
-#include "map/line_reader.hpp"
+#include "tava/io/line_reader.hpp"
 
 #include <climits>
 #include <utility>

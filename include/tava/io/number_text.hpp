@@ -1,4 +1,4 @@
-// Strict, locale-independent parsing of numbers in text files, for every map reader.
+// Strict, locale-independent parsing of numbers in text files, for every reader.
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Reading a whole map file into memory, with a size cap.
+// Reading a whole input file into memory, with a size cap.
 #pragma once
 
 #include <cstddef>

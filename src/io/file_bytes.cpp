@@ -1,4 +1,4 @@
-#include "map/file_bytes.hpp"
+#include "tava/io/file_bytes.hpp"
 
 #include <algorithm>
 #include <cctype>
