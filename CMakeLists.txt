@@ -120,6 +120,7 @@ if(TAVA_BUILD_BENCH)
     target_include_directories(tava_bench PRIVATE src)
     target_link_libraries(tava_bench PRIVATE tava tava_warnings benchmark::benchmark
                           nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+    target_compile_definitions(tava_bench PRIVATE TAVA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   endif()
 endif()
 

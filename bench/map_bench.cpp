@@ -6,10 +6,10 @@
 //                                   that SciPy can be timed on the very same input.
 //   BM_DistanceField24, ...BruteForce24   the same at 24^3, where brute force still fits.
 //   BM_RayCast[Room], ...Reference   random rays of at most 100 cells through that 128^3 grid
-//                                   (4 MiB of object ids, beyond L2) and through the room
-//                                   below: items/s = rays/s. BM_LineOfSight[Room] likewise.
-//   BM_VisibilityField[Parallel], BM_VisibilityFieldNaive   an 80 x 60 x 31 room at 0.1 m (the
-//                                   indoor scenario's size), 64 rays of 10 m per voxel; one
+//                                   (4 MiB of object ids, beyond L2) and through the indoor
+//                                   scenario: items/s = rays/s. BM_LineOfSight[Room] likewise.
+//   BM_VisibilityField[Parallel], BM_VisibilityFieldNaive   the indoor-mockup scenario
+//                                   (80 x 60 x 31 at 0.1 m), 64 rays of 10 m per voxel; one
 //                                   thread, except ...Parallel (OpenMP's default).
 
 #include <benchmark/benchmark.h>
@@ -27,6 +27,7 @@
 #include "tava/map/distance_field.hpp"
 #include "tava/map/ray_cast.hpp"
 #include "tava/map/visibility_field.hpp"
+#include "tava/scenario/scenario.hpp"
 
 namespace tava {
 namespace {
@@ -133,30 +134,10 @@ const RaySet& clutter_rays() {
   return rays;
 }
 
-// A room of the indoor scenario's size: floor, two walls, a table, a shelf, a column and
-// a crate, filled voxel by voxel (metres, then voxels at 0.1 m).
+// The shipped indoor scenario, as `tava` loads it: 80 x 60 x 31 voxels at 0.1 m.
 const VoxelMap& room() {
-  static const VoxelMap map = [] {
-    VoxelMap room_map(GridGeometry{Vec3::Zero(), 0.1, Index3(80, 60, 31)});
-    const ObjectId furniture = room_map.add_object({"furniture", {160, 120, 80}, false});
-    const auto fill = [&](const Index3& lo, const Index3& hi) {  // voxels lo .. hi - 1
-      for (int i = lo.x(); i < hi.x(); ++i) {
-        for (int j = lo.y(); j < hi.y(); ++j) {
-          for (int k = lo.z(); k < hi.z(); ++k) {
-            room_map.set(Index3(i, j, k), furniture);
-          }
-        }
-      }
-    };
-    fill({0, 0, 0}, {80, 60, 1});     // floor
-    fill({0, 0, 1}, {80, 2, 31});     // back wall
-    fill({0, 2, 1}, {2, 60, 31});     // side wall
-    fill({20, 15, 1}, {32, 23, 8});   // table
-    fill({50, 40, 1}, {54, 60, 19});  // shelf
-    fill({60, 10, 1}, {64, 14, 31});  // column
-    fill({30, 40, 1}, {40, 50, 11});  // crate
-    return room_map;
-  }();
+  static const VoxelMap map =
+      build_map(load_scenario(std::string(TAVA_SOURCE_DIR) + "/scenarios/indoor-mockup.yaml"));
   return map;
 }
 

@@ -16,17 +16,30 @@ import time
 #  predicate on the ratio reference/fast or on the fast figure)
 ROWS = [
     ("exact EDT", "128³, 2 % random obstacles, 1 thread",
-     "BM_DistanceField128/threads:1", "scipy-edt", "time", "≥ 4× faster than SciPy",
+     "BM_DistanceField128/threads:1/real_time", "scipy-edt", "time", "≥ 4× faster than SciPy",
      lambda ratio, fast: ratio >= 4.0),
     ("exact EDT (vs brute force)", "24³, 2 % random obstacles, 1 thread",
      "BM_DistanceField24", "BM_DistanceFieldBruteForce24", "time", "(correctness reference)",
      None),
-    ("line of sight", "random rays of ≤ 100 cells, 1 thread",
+    ("ray casting", "random rays of ≤ 100 cells, 128³ grid, 1 thread",
      "BM_RayCast", "BM_RayCastReference", "rays", "≥ 4 M rays/s",
      lambda ratio, fast: fast >= 4e6),
-    ("visibility field", "indoor scenario at 0.1 m, 64 directions",
-     "BM_VisibilityField", "BM_VisibilityFieldNaive", "time", "≥ 10× faster than naive",
+    ("ray casting", "random rays of ≤ 100 cells, indoor scenario, 1 thread",
+     "BM_RayCastRoom", "BM_RayCastRoomReference", "rays", "≥ 4 M rays/s",
+     lambda ratio, fast: fast >= 4e6),
+    ("line of sight", "random segments of ≤ 100 cells, 128³ grid, 1 thread",
+     "BM_LineOfSight", "BM_RayCastReference", "rays", "≥ 4 M rays/s",
+     lambda ratio, fast: fast >= 4e6),
+    ("visibility field", "indoor scenario at 0.1 m, 64 directions, 1 thread",
+     "BM_VisibilityField", "BM_VisibilityFieldNaive/iterations:2", "time", "≥ 10× faster than naive",
      lambda ratio, fast: ratio >= 10.0),
+    # OpenMP: the same kernels on every core against themselves on one (why they are parallel).
+    ("exact EDT, OpenMP", "128³, all cores vs 1 thread",
+     "BM_DistanceField128/threads:0/real_time", "BM_DistanceField128/threads:1/real_time", "time",
+     "(speed-up from threads)", None),
+    ("visibility field, OpenMP", "indoor scenario, all cores vs 1 thread",
+     "BM_VisibilityFieldParallel/real_time", "BM_VisibilityField", "time",
+     "(speed-up from threads)", None),
 ]
 
 
@@ -88,8 +101,8 @@ def main() -> None:
         "",
         f"- machine: {cpu_name()}, {report['context'].get('num_cpus', '?')} CPUs; "
         f"run {datetime.datetime.now().strftime('%Y-%m-%d %H:%M')}",
-        f"- build: {report['context'].get('library_build_type', '?')} Google Benchmark, "
-        "tava built by `make build` (Release, -O3)",
+        "- build: tava by `make build` (Release, -O3, GCC); Google Benchmark is Debian's "
+        "package (it reports itself as a debug build, which affects only its own bookkeeping)",
         "",
         "| kernel | case | tava | reference | ratio | target | met |",
         "|---|---|---|---|---|---|---|",

@@ -20,9 +20,9 @@ LoadedMap load_map(const std::string& scenario_path) {
   auto start = std::chrono::steady_clock::now();
   LoadedMap loaded{load_scenario(scenario_path), {}, 0.0, 0.0};
   loaded.load_ms = milliseconds_since(start);
-  const GridGeometry geometry = make_grid_geometry(
-      loaded.scenario.map.min_corner, loaded.scenario.map.max_corner,
-      loaded.scenario.map.resolution);
+  const GridGeometry geometry =
+      make_grid_geometry(loaded.scenario.map.min_corner, loaded.scenario.map.max_corner,
+                         loaded.scenario.map.resolution);
   spdlog::info("building the map of '{}': {} x {} x {} voxels at {} m", loaded.scenario.name,
                geometry.dims.x(), geometry.dims.y(), geometry.dims.z(), geometry.resolution);
   start = std::chrono::steady_clock::now();
@@ -32,10 +32,9 @@ LoadedMap load_map(const std::string& scenario_path) {
 }
 
 const std::map<std::string, FieldName>& field_names() {
-  static const std::map<std::string, FieldName> kNames = {
-      {"occupancy", FieldName::kOccupancy},
-      {"distance", FieldName::kDistance},
-      {"visibility", FieldName::kVisibility}};
+  static const std::map<std::string, FieldName> kNames = {{"occupancy", FieldName::kOccupancy},
+                                                          {"distance", FieldName::kDistance},
+                                                          {"visibility", FieldName::kVisibility}};
   return kNames;
 }
 

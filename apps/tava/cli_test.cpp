@@ -42,8 +42,8 @@ class CliTest : public ::testing::Test {
   CommandResult tava(const std::string& arguments) const {
     const fs::path out = work_ / "stdout.txt";
     const fs::path err = work_ / "stderr.txt";
-    const std::string command = std::string(TAVA_CLI_PATH) + " " + arguments + " >" +
-                                out.string() + " 2>" + err.string() + " </dev/null";
+    const std::string command = std::string(TAVA_CLI_PATH) + " " + arguments + " >" + out.string() +
+                                " 2>" + err.string() + " </dev/null";
     const int status = std::system(command.c_str());
     CommandResult result;
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -82,9 +82,9 @@ TEST_F(CliTest, UsageErrorsExitTwo) {
   EXPECT_EQ(tava("bogus").exit_code, 2);
   EXPECT_EQ(tava("map info").exit_code, 2);  // --scenario is required
   const fs::path scenario = write("small.yaml", kSmallScenario);
-  EXPECT_EQ(tava("map export --scenario " + scenario.string() + " --field bogus --out x.npy")
-                .exit_code,
-            2);
+  EXPECT_EQ(
+      tava("map export --scenario " + scenario.string() + " --field bogus --out x.npy").exit_code,
+      2);
   EXPECT_EQ(tava("map render --scenario " + scenario.string() + " --field distance --out a.svg")
                 .exit_code,
             2);  // a slice needs --z
@@ -145,8 +145,8 @@ TEST_F(CliTest, BadScenarioFilesExitThreeWithFileAndLine) {
 TEST_F(CliTest, ExportWritesNpyAndSidecar) {
   const fs::path scenario = write("small.yaml", kSmallScenario);
   const fs::path npy = work_ / "distance.npy";
-  const CommandResult result =
-      tava("map export --scenario " + scenario.string() + " --field distance --out " + npy.string());
+  const CommandResult result = tava("map export --scenario " + scenario.string() +
+                                    " --field distance --out " + npy.string());
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const tava::NpyArray array = tava::read_npy(npy.string());
   EXPECT_EQ(array.dtype, "<f4");
@@ -167,7 +167,8 @@ TEST_F(CliTest, ExportWritesNpyAndSidecar) {
         const double dy = std::max({0.35 - y, 0.0, y - 0.65});
         const double dz = std::max({0.05 - z, 0.0, z - 0.35});
         const float value = array.floats[(static_cast<std::size_t>(i) * 10 + j) * 10 + k];
-        EXPECT_NEAR(value, std::sqrt(dx * dx + dy * dy + dz * dz), 1e-5) << i << "," << j << "," << k;
+        EXPECT_NEAR(value, std::sqrt(dx * dx + dy * dy + dz * dz), 1e-5)
+            << i << "," << j << "," << k;
       }
     }
   }

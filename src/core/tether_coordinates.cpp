@@ -13,7 +13,8 @@ TetherCoordinates to_tether(const Vec3& offset) {
   }
   // Clamp guards asin against |z| / L exceeding 1 by rounding.
   tether.elevation = std::asin(std::clamp(offset.z() / tether.length, -1.0, 1.0));
-  tether.azimuth = (offset.x() == 0.0 && offset.y() == 0.0) ? 0.0 : std::atan2(offset.y(), offset.x());
+  tether.azimuth =
+      (offset.x() == 0.0 && offset.y() == 0.0) ? 0.0 : std::atan2(offset.y(), offset.x());
   return tether;
 }
 
@@ -53,8 +54,8 @@ TetherJacobianInverse inverse_tether_jacobian(const TetherCoordinates& tether, d
   const double cos_p = std::cos(tether.azimuth);
   const double sin_p = std::sin(tether.azimuth);
   // Rows are the gradients of L, theta and phi with respect to (x, y, z).
-  inverse.matrix << cos_t * cos_p, cos_t * sin_p, sin_t,                    //
-      -sin_t * cos_p / length, -sin_t * sin_p / length, cos_t / length,     //
+  inverse.matrix << cos_t * cos_p, cos_t * sin_p, sin_t,                 //
+      -sin_t * cos_p / length, -sin_t * sin_p / length, cos_t / length,  //
       -sin_p / (length * cos_t), cos_p / (length * cos_t), 0.0;
   return inverse;
 }

@@ -126,9 +126,9 @@ NpyArray read_npy(const std::string& path) {
   if (bytes[6] != 1) {
     throw InputError(path, "only NPY format version 1 is supported");
   }
-  const std::size_t header_length = static_cast<unsigned char>(bytes[8]) |
-                                    (static_cast<std::size_t>(static_cast<unsigned char>(bytes[9]))
-                                     << 8);
+  const std::size_t header_length =
+      static_cast<unsigned char>(bytes[8]) |
+      (static_cast<std::size_t>(static_cast<unsigned char>(bytes[9])) << 8);
   const std::size_t data_start = kMagicLength + 4 + header_length;
   if (header_length > kMaxHeaderLength || data_start > bytes.size()) {
     throw InputError(path, "NPY header is truncated");

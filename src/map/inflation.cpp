@@ -21,7 +21,8 @@ double centre_to_cube(const Index3& offset) {
 // Every offset whose voxel cube a sphere of `radius` voxels around the centre of voxel 0
 // touches, nearest first, so a search for an occupied one usually stops early.
 std::vector<Index3> offsets_within(double radius, const Index3& dims) {
-  const int reach = static_cast<int>(std::min(std::ceil(radius + 0.5), static_cast<double>(dims.maxCoeff())));
+  const int reach =
+      static_cast<int>(std::min(std::ceil(radius + 0.5), static_cast<double>(dims.maxCoeff())));
   std::vector<Index3> offsets;
   for (int i = -reach; i <= reach; ++i) {
     for (int j = -reach; j <= reach; ++j) {
@@ -30,9 +31,8 @@ std::vector<Index3> offsets_within(double radius, const Index3& dims) {
       }
     }
   }
-  std::sort(offsets.begin(), offsets.end(), [](const Index3& a, const Index3& b) {
-    return a.squaredNorm() < b.squaredNorm();
-  });
+  std::sort(offsets.begin(), offsets.end(),
+            [](const Index3& a, const Index3& b) { return a.squaredNorm() < b.squaredNorm(); });
   return offsets;
 }
 
@@ -72,10 +72,9 @@ InflatedMask inflate_obstacles(const VoxelMap& map, const ScalarField& distance,
       mask.blocked[index] = 1;
     } else if (d <= surely_free) {
       const Index3 voxel = grid.voxel_of_index(index);
-      mask.blocked[index] = static_cast<std::uint8_t>(
-          std::any_of(offsets.begin(), offsets.end(), [&](const Index3& offset) {
-            return map.occupied_or_outside_free(voxel + offset);
-          }));
+      mask.blocked[index] = static_cast<std::uint8_t>(std::any_of(
+          offsets.begin(), offsets.end(),
+          [&](const Index3& offset) { return map.occupied_or_outside_free(voxel + offset); }));
     }
   }
   return mask;

@@ -5,9 +5,9 @@
 #include <optional>
 #include <vector>
 
+#include "tava/core/error.hpp"
 #include "tava/io/line_reader.hpp"
 #include "tava/io/number_text.hpp"
-#include "tava/core/error.hpp"
 
 namespace tava {
 namespace {

@@ -12,10 +12,10 @@
 #include <octomap/AbstractOcTree.h>
 #include <octomap/OcTree.h>
 
-#include "tava/io/file_bytes.hpp"
-#include "tava/io/number_text.hpp"
 #include "map/octomap_format.hpp"
 #include "tava/core/error.hpp"
+#include "tava/io/file_bytes.hpp"
+#include "tava/io/number_text.hpp"
 
 namespace tava {
 namespace {

@@ -6,11 +6,11 @@
 #include <optional>
 #include <unordered_set>
 
-#include "tava/io/line_reader.hpp"
 #include "map/lzf.hpp"
-#include "tava/io/number_text.hpp"
 #include "map/scalar_type.hpp"
 #include "tava/core/error.hpp"
+#include "tava/io/line_reader.hpp"
+#include "tava/io/number_text.hpp"
 
 namespace tava {
 namespace {

@@ -4,10 +4,10 @@
 #include <cstdint>
 #include <optional>
 
-#include "tava/io/line_reader.hpp"
-#include "tava/io/number_text.hpp"
 #include "map/scalar_type.hpp"
 #include "tava/core/error.hpp"
+#include "tava/io/line_reader.hpp"
+#include "tava/io/number_text.hpp"
 
 namespace tava {
 namespace {

@@ -1,10 +1,10 @@
 #include "tava/map/point_cloud.hpp"
 
-#include "tava/io/file_bytes.hpp"
-#include "tava/io/number_text.hpp"
 #include "map/pcd_reader.hpp"
 #include "map/ply_reader.hpp"
 #include "tava/core/error.hpp"
+#include "tava/io/file_bytes.hpp"
+#include "tava/io/number_text.hpp"
 
 namespace tava {
 namespace {

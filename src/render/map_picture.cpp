@@ -60,8 +60,9 @@ void draw_cells(SvgDocument& svg, const GridGeometry& geometry, const TopDownPro
         const double x0 = geometry.origin.x() + run_start * cell;
         const double y1 = geometry.origin.y() + (j + 1) * cell;
         // A hair of overlap hides anti-aliasing seams between neighbouring runs.
-        svg.rect(projection.px(x0), projection.py(y1), (i - run_start) * cell * projection.scale() + 0.3,
-                 cell * projection.scale() + 0.3, to_hex(*run_colour));
+        svg.rect(projection.px(x0), projection.py(y1),
+                 (i - run_start) * cell * projection.scale() + 0.3, cell * projection.scale() + 0.3,
+                 to_hex(*run_colour));
       }
       run_start = i;
       run_colour = colour;
@@ -114,8 +115,9 @@ void draw_markers(SvgDocument& svg, const MapMarkers& markers,
     svg.line(x, y, x + arrow * std::cos(task.heading), y - arrow * std::sin(task.heading),
              "#d00000", 2.5);
     svg.circle(x, y, 5.0, "#d00000", R"(stroke="white" stroke-width="1.5")");
-    svg.text(x + 8.0, y - 8.0, task.name, 13.0,
-             R"(fill="#d00000" font-weight="bold" stroke="white" stroke-width="3" paint-order="stroke")");
+    svg.text(
+        x + 8.0, y - 8.0, task.name, 13.0,
+        R"(fill="#d00000" font-weight="bold" stroke="white" stroke-width="3" paint-order="stroke")");
   }
 }
 
@@ -156,8 +158,7 @@ std::string render_map_top_down(const VoxelMap& map, const MapMarkers& markers,
                                 const MapPictureConfig& config) {
   const GridGeometry& geometry = map.geometry();
   const TopDownProjection projection(geometry, config.width_pixels);
-  const double map_height =
-      (geometry.max_corner().y() - geometry.origin.y()) * projection.scale();
+  const double map_height = (geometry.max_corner().y() - geometry.origin.y()) * projection.scale();
   const double legend_rows = static_cast<double>(map.object_count()) * 20.0 + 200.0;
   SvgDocument svg(config.width_pixels + 2 * kMargin + kSideWidth,
                   std::max(map_height, legend_rows) + 2 * kMargin + kTitleHeight + 30.0);
@@ -244,8 +245,7 @@ std::string render_field_slice(const VoxelMap& map, const ScalarField& field, do
   const double span = std::max(static_cast<double>(high - low), 1e-9);
 
   const TopDownProjection projection(geometry, config.width_pixels);
-  const double map_height =
-      (geometry.max_corner().y() - geometry.origin.y()) * projection.scale();
+  const double map_height = (geometry.max_corner().y() - geometry.origin.y()) * projection.scale();
   SvgDocument svg(config.width_pixels + 2 * kMargin + kSideWidth,
                   std::max(map_height, 320.0) + 2 * kMargin + kTitleHeight + 30.0);
   const double slice_z = geometry.origin.z() + (k + 0.5) * geometry.resolution;

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
 #include <stdexcept>
 
 #include "tava/render/svg.hpp"
@@ -22,10 +21,13 @@ VoxelMap two_object_map() {
   return map;
 }
 
-std::size_t count_matches(const std::string& text, const std::string& pattern) {
-  const std::regex expression(pattern);
-  return static_cast<std::size_t>(
-      std::distance(std::sregex_iterator(text.begin(), text.end(), expression), {}));
+std::size_t count_occurrences(const std::string& text, const std::string& needle) {
+  std::size_t count = 0;
+  for (std::size_t at = text.find(needle); at != std::string::npos;
+       at = text.find(needle, at + needle.size())) {
+    ++count;
+  }
+  return count;
 }
 
 TEST(MapPicture, DrawsObjectsMarkersAndLegend) {
@@ -44,7 +46,7 @@ TEST(MapPicture, DrawsObjectsMarkersAndLegend) {
   EXPECT_NE(svg.find(" m</text>"), std::string::npos);  // scale bar
   // The wall is one column of six cells in y; each row holds one run: six wall rectangles,
   // drawn in the wall's colour shaded for the lowest layer.
-  EXPECT_EQ(count_matches(svg, "fill=\"#8c1515\""), 6U);
+  EXPECT_EQ(count_occurrences(svg, "fill=\"#8c1515\""), 6U);
 }
 
 TEST(MapPicture, FieldSliceHasColourBarAndRejectsHeightsOffTheMap) {

@@ -7,8 +7,8 @@
 #include <map>
 #include <stdexcept>
 
-#include "tava/io/file_bytes.hpp"
 #include "tava/core/angles.hpp"
+#include "tava/io/file_bytes.hpp"
 #include "tava/map/grid_geometry.hpp"
 
 namespace tava {

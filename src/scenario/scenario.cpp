@@ -6,12 +6,12 @@
 #include <functional>
 #include <map>
 
-#include "tava/io/file_bytes.hpp"
 #include "scenario/map_spec_reader.hpp"
 #include "scenario/yaml_document.hpp"
 #include "scenario/yaml_reader.hpp"
 #include "tava/core/angles.hpp"
 #include "tava/core/error.hpp"
+#include "tava/io/file_bytes.hpp"
 
 namespace tava {
 namespace {

@@ -8,10 +8,10 @@
 #include <numbers>
 #include <string>
 
-#include "tava/io/file_bytes.hpp"
 #include "scenario/scenario_test_support.hpp"
 #include "scenario/yaml_document.hpp"
 #include "tava/core/error.hpp"
+#include "tava/io/file_bytes.hpp"
 
 namespace tava {
 namespace {

@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "tava/io/number_text.hpp"
 #include "tava/core/error.hpp"
+#include "tava/io/number_text.hpp"
 
 namespace tava {
 namespace {

@@ -18,8 +18,8 @@ void write_npy(const std::string& path, const std::vector<std::uint8_t>& data,
 struct NpyArray {
   std::string dtype;  // "<f4" or "|u1"
   std::vector<std::size_t> shape;
-  std::vector<float> floats;         // when dtype is "<f4"
-  std::vector<std::uint8_t> bytes;   // when dtype is "|u1"
+  std::vector<float> floats;        // when dtype is "<f4"
+  std::vector<std::uint8_t> bytes;  // when dtype is "|u1"
 };
 
 // Reads what write_npy writes; throws InputError on anything else or a damaged file.

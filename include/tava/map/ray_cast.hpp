@@ -6,11 +6,11 @@
 namespace tava {
 
 struct RayHit {
-  bool hit = false;                 // an occupied voxel was met within range
-  Index3 voxel = Index3::Zero();    // the first occupied voxel
-  Vec3 point = Vec3::Zero();        // where the ray enters that voxel
-  double distance = 0.0;            // from the ray's origin to `point`, metres
-  ObjectId object = kFreeSpace;     // the object that fills the voxel
+  bool hit = false;               // an occupied voxel was met within range
+  Index3 voxel = Index3::Zero();  // the first occupied voxel
+  Vec3 point = Vec3::Zero();      // where the ray enters that voxel
+  double distance = 0.0;          // from the ray's origin to `point`, metres
+  ObjectId object = kFreeSpace;   // the object that fills the voxel
 };
 
 // Walks the voxels a ray crosses, from `origin` along `direction` (need not be unit length,

@@ -14,19 +14,19 @@ namespace tava {
 
 // A map source that is a file: an OctoMap or a point cloud, placed by a translation.
 struct MapFileSource {
-  std::string path;                  // as written in the scenario (relative to its folder)
-  std::string resolved_path;         // the path to open
-  std::string format;                // "bt", "ot", "pcd" or "ply" (from the extension)
-  Vec3 offset = Vec3::Zero();        // added to every point of the file, metres
-  int line = 0;                      // where the file is named, for error messages
+  std::string path;            // as written in the scenario (relative to its folder)
+  std::string resolved_path;   // the path to open
+  std::string format;          // "bt", "ot", "pcd" or "ply" (from the extension)
+  Vec3 offset = Vec3::Zero();  // added to every point of the file, metres
+  int line = 0;                // where the file is named, for error messages
 };
 
 // One named object of the map: a primitive or a file.
 struct ObjectSpec {
-  MapObject object;                   // name, colour, tether contact flag
+  MapObject object;                    // name, colour, tether contact flag
   std::optional<Primitive> primitive;  // exactly one of primitive and file is set
   std::optional<MapFileSource> file;
-  int line = 0;                       // where the object is defined, for error messages
+  int line = 0;  // where the object is defined, for error messages
 };
 
 struct MapSpec {
@@ -38,25 +38,25 @@ struct MapSpec {
 };
 
 struct UgvSpec {
-  PlanarPose start;                  // where the UGV stands, on the ground
-  Vec3 reel_offset = Vec3::Zero();   // tether reel (centre of the landing platform), UGV frame
-  int line = 0;                      // where the UGV is defined, for error messages
+  PlanarPose start;                 // where the UGV stands, on the ground
+  Vec3 reel_offset = Vec3::Zero();  // tether reel (centre of the landing platform), UGV frame
+  int line = 0;                     // where the UGV is defined, for error messages
   Vec3 reel_position() const { return start.to_world(reel_offset); }
 };
 
 struct UavSpec {
-  double radius = 0.3;              // flight tolerance: obstacles are inflated by this, metres
-  double max_tether_length = 10.0;  // metres of tether on the reel
-  double max_elevation_rate = 0.25; // rad/s (Fotokite limit)
-  double max_azimuth_rate = 0.2;    // rad/s
-  double max_yaw_rate = 0.4;        // rad/s
-  double max_gimbal_rate = 0.3;     // rad/s
-  double max_reel_rate = 0.5;       // m/s of tether paid out or reeled in
+  double radius = 0.3;               // flight tolerance: obstacles are inflated by this, metres
+  double max_tether_length = 10.0;   // metres of tether on the reel
+  double max_elevation_rate = 0.25;  // rad/s (Fotokite limit)
+  double max_azimuth_rate = 0.2;     // rad/s
+  double max_yaw_rate = 0.4;         // rad/s
+  double max_gimbal_rate = 0.3;      // rad/s
+  double max_reel_rate = 0.5;        // m/s of tether paid out or reeled in
 };
 
 struct TaskSpec {
-  std::string name;        // e.g. "pass-gap"
-  std::string affordance;  // reachability, passability, manipulability or traversability
+  std::string name;           // e.g. "pass-gap"
+  std::string affordance;     // reachability, passability, manipulability or traversability
   Vec3 point = Vec3::Zero();  // where the primary robot acts, world frame
   double heading = 0.0;       // direction it acts in, radians (task frame +x)
   int line = 0;
