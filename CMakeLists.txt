@@ -108,6 +108,10 @@ if(TAVA_SYSTEM_PYTHON)
            COMMAND ${TAVA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_export.py
                    --tava $<TARGET_FILE:tava_cli> --work ${CMAKE_CURRENT_BINARY_DIR}/check-export
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME cli_cluster_matches_scipy
+           COMMAND ${TAVA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_cluster.py
+                   --tava $<TARGET_FILE:tava_cli> --work ${CMAKE_CURRENT_BINARY_DIR}/check-cluster
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME module_rules
            COMMAND ${TAVA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layering.py)
 endif()

@@ -53,10 +53,12 @@ demo: build
 # Benchmarks (not tests): writes docs/performance.md, each kernel beside its reference.
 bench: build
 	@mkdir -p $(DEMO_OUT)
-	@TAVA_BENCH_EDT_GRID=$(DEMO_OUT)/edt-grid.npy $(BUILD)/tava_bench \
+	@TAVA_BENCH_EDT_GRID=$(DEMO_OUT)/edt-grid.npy \
+	  TAVA_BENCH_LINKAGE_SAMPLES=$(DEMO_OUT)/linkage-samples.npy $(BUILD)/tava_bench \
 	  --benchmark_out=$(DEMO_OUT)/bench.json --benchmark_out_format=json
 	@$(PYTHON) scripts/bench_report.py --bench $(DEMO_OUT)/bench.json \
-	  --edt-grid $(DEMO_OUT)/edt-grid.npy --out docs/performance.md
+	  --edt-grid $(DEMO_OUT)/edt-grid.npy --linkage-samples $(DEMO_OUT)/linkage-samples.npy \
+	  --out docs/performance.md
 	@echo "wrote docs/performance.md"
 
 format: setup

@@ -189,3 +189,8 @@ uav:
 tasks:
   - {name: inspect-car-1, affordance: reachability, point: [15.3, 6.85, 2.5], heading_deg: 90}
   - {name: insert-car-2, affordance: manipulability, point: [19.25, 3.7, 0.875], heading_deg: -90}
+
+# The viewpoint study that values views of the tasks (data/viewpoint-study/README.md).
+viewpoint_study:
+  viewpoints: ../data/viewpoint-study/viewpoints.csv
+  trials: ../data/viewpoint-study/trials.csv

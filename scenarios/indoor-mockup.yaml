@@ -116,3 +116,8 @@ tasks:
   - {name: pass-gap, affordance: passability, point: [4.2, 3.0, 0.4], heading_deg: 0}
   # The gripper takes the sensor, just above it, reaching forward (+x) from the gap.
   - {name: grasp-sensor, affordance: manipulability, point: [5.0, 3.0, 0.25], heading_deg: 0}
+
+# The viewpoint study that values views of the tasks (data/viewpoint-study/README.md).
+viewpoint_study:
+  viewpoints: ../data/viewpoint-study/viewpoints.csv
+  trials: ../data/viewpoint-study/trials.csv

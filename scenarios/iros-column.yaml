@@ -46,3 +46,8 @@ uav:
 tasks:
   # Directly behind the shaft as seen from the reel.
   - {name: behind-column, affordance: reachability, point: [2.8, 1.65, 1.0], heading_deg: 0}
+
+# The viewpoint study that values views of the tasks (data/viewpoint-study/README.md).
+viewpoint_study:
+  viewpoints: ../data/viewpoint-study/viewpoints.csv
+  trials: ../data/viewpoint-study/trials.csv

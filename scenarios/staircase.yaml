@@ -98,3 +98,8 @@ tasks:
   - {name: drop-sensor, affordance: manipulability, point: [4.6, 3.6, 2.6], heading_deg: 180}
   # The same point seen as a reach: is the gripper over the pool, clear of the railings?
   - {name: reach-drop-point, affordance: reachability, point: [4.6, 3.6, 2.6], heading_deg: 180}
+
+# The viewpoint study that values views of the tasks (data/viewpoint-study/README.md).
+viewpoint_study:
+  viewpoints: ../data/viewpoint-study/viewpoints.csv
+  trials: ../data/viewpoint-study/trials.csv

@@ -33,6 +33,15 @@ ROWS = [
     ("visibility field", "indoor scenario at 0.1 m, 64 directions, 1 thread",
      "BM_VisibilityField", "BM_VisibilityFieldNaive/iterations:2", "time", "≥ 10× faster than naive",
      lambda ratio, fast: ratio >= 10.0),
+    ("UPGMA", "2,000 samples in 4-D, seuclidean distances + average linkage, 1 thread",
+     "BM_AverageLinkage2000", "scipy-linkage", "time", "no slower than SciPy",
+     lambda ratio, fast: ratio >= 1.0),
+    ("UPGMA, linkage only", "the same samples, distances made beforehand",
+     "BM_AverageLinkage2000LinkageOnly", "scipy-linkage-only", "time", "(the linkage alone)",
+     None),
+    ("UPGMA (vs textbook)", "300 samples in 4-D, linkage only",
+     "BM_AverageLinkage300", "BM_AverageLinkageReference300", "time", "(correctness reference)",
+     None),
     # OpenMP: the same kernels on every core against themselves on one (why they are parallel).
     ("exact EDT, OpenMP", "128³, all cores vs 1 thread",
      "BM_DistanceField128/threads:0/real_time", "BM_DistanceField128/threads:1/real_time", "time",
@@ -53,6 +62,26 @@ def time_scipy_edt(grid_path: str, repeats: int = 5) -> float:
     for _ in range(repeats):
         start = time.perf_counter()
         ndimage.distance_transform_edt(free)
+        best = min(best, time.perf_counter() - start)
+    return best
+
+
+def time_scipy_linkage(samples_path: str, with_distances: bool, repeats: int = 5) -> float:
+    """Best-of wall time, in seconds, of SciPy's UPGMA on the samples the benchmark wrote:
+    linkage(X, 'average', metric='seuclidean') computes pdist itself; without distances it
+    gets the condensed matrix made beforehand."""
+    import numpy as np
+    from scipy.cluster.hierarchy import linkage
+    from scipy.spatial.distance import pdist
+    samples = np.load(samples_path).astype(np.float64)  # float32 on disk, exact
+    condensed = pdist(samples, "seuclidean")
+    best = float("inf")
+    for _ in range(repeats):
+        start = time.perf_counter()
+        if with_distances:
+            linkage(samples, "average", metric="seuclidean")
+        else:
+            linkage(condensed, "average")
         best = min(best, time.perf_counter() - start)
     return best
 
@@ -84,6 +113,8 @@ def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--bench", required=True, help="Google Benchmark JSON output")
     parser.add_argument("--edt-grid", required=True, help="NPY occupancy the EDT bench used")
+    parser.add_argument("--linkage-samples", required=True,
+                        help="NPY samples the UPGMA bench used (2000 x 4)")
     parser.add_argument("--out", required=True)
     args = parser.parse_args()
 
@@ -91,6 +122,12 @@ def main() -> None:
         report = json.load(handle)
     runs = {run["name"]: run for run in report["benchmarks"] if run.get("run_type") != "aggregate"}
     scipy_seconds = time_scipy_edt(args.edt_grid)
+    scipy_linkage_seconds = time_scipy_linkage(args.linkage_samples, with_distances=True)
+    scipy_references = {
+        "scipy-edt": scipy_seconds,
+        "scipy-linkage": scipy_linkage_seconds,
+        "scipy-linkage-only": time_scipy_linkage(args.linkage_samples, with_distances=False),
+    }
 
     lines = [
         "# Performance",
@@ -113,8 +150,8 @@ def main() -> None:
             lines.append(f"| {label} | {case} | (benchmark {fast_name} missing) | | | {target} | |")
             continue
         fast_seconds = seconds_per_iteration(fast)
-        if reference_name == "scipy-edt":
-            reference_seconds = scipy_seconds
+        if reference_name in scipy_references:
+            reference_seconds = scipy_references[reference_name]
             reference_text = f"SciPy {format_seconds(reference_seconds)}"
         else:
             reference = runs[reference_name]
@@ -139,7 +176,10 @@ def main() -> None:
         items_text = f"{items / 1e6:.2f} M" if items else ""
         lines.append(f"| {name} | {format_seconds(seconds_per_iteration(run))} | {items_text} |")
     lines += ["", f"SciPy `distance_transform_edt` on the same 128³ grid: "
-              f"{format_seconds(scipy_seconds)} (best of 5).", ""]
+              f"{format_seconds(scipy_seconds)} (best of 5).",
+              "", f"SciPy `linkage(X, 'average', metric='seuclidean')` on the same 2,000 × 4 "
+              f"samples: {format_seconds(scipy_linkage_seconds)} (best of 5; pdist included, as "
+              f"in BM_AverageLinkage2000).", ""]
     with open(args.out, "w", encoding="utf-8") as handle:
         handle.write("\n".join(lines))
 

@@ -32,6 +32,10 @@ using CommandList = std::vector<Command>;
 void add_map_info(CLI::App& map_command, CommandList& commands);
 void add_map_export(CLI::App& map_command, CommandList& commands);
 void add_map_render(CLI::App& map_command, CommandList& commands);
+void add_cluster(CLI::App& app, CommandList& commands);
+void add_study_simulate(CLI::App& study_command, CommandList& commands);
+void add_study_analyze(CLI::App& study_command, CommandList& commands);
+void add_viewpoints(CLI::App& app, CommandList& commands);
 
 // A scenario with its map built, and how long each step took.
 struct LoadedMap {

@@ -1,65 +1,20 @@
 // The command line's contract, exercised as a user would: exit codes, output keys, files.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 
+#include "cli_test_support.hpp"
 #include "tava/io/npy.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CommandResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-class CliTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    work_ = fs::temp_directory_path() / (std::string("tava_cli_test_") + info->name());
-    fs::remove_all(work_);
-    fs::create_directories(work_);
-  }
-  void TearDown() override { fs::remove_all(work_); }
-
-  CommandResult tava(const std::string& arguments) const {
-    const fs::path out = work_ / "stdout.txt";
-    const fs::path err = work_ / "stderr.txt";
-    const std::string command = std::string(TAVA_CLI_PATH) + " " + arguments + " >" + out.string() +
-                                " 2>" + err.string() + " </dev/null";
-    const int status = std::system(command.c_str());
-    CommandResult result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    result.out = read_file(out);
-    result.err = read_file(err);
-    return result;
-  }
-
-  fs::path write(const std::string& name, const std::string& text) const {
-    const fs::path path = work_ / name;
-    std::ofstream(path) << text;
-    return path;
-  }
-
-  fs::path work_;
-};
+using tava::cli_test::CliTest;
+using tava::cli_test::CommandResult;
+using tava::cli_test::read_file;
 
 // A 2 x 1 x 1 m room at 0.1 m with one 0.4 m cube of crates; a task and the UGV in free space.
 constexpr const char* kSmallScenario = R"(name: small-room

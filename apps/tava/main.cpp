@@ -51,6 +51,12 @@ int main(int argc, char** argv) {
   tava::cli::add_map_info(*map, commands);
   tava::cli::add_map_export(*map, commands);
   tava::cli::add_map_render(*map, commands);
+  tava::cli::add_cluster(app, commands);
+  CLI::App* study = app.add_subcommand("study", "analyze or simulate a viewpoint study");
+  study->require_subcommand(1);
+  tava::cli::add_study_simulate(*study, commands);
+  tava::cli::add_study_analyze(*study, commands);
+  tava::cli::add_viewpoints(app, commands);
 
   try {
     app.parse(argc, argv);

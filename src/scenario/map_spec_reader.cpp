@@ -64,11 +64,7 @@ MapFileSource read_file_source(const YamlReader& file, const std::string& scenar
         "comes from the extension, got '" +
         source.path + "'");
   }
-  const std::filesystem::path written(source.path);
-  source.resolved_path =
-      written.is_absolute()
-          ? source.path
-          : (std::filesystem::path(scenario_folder) / written).lexically_normal().string();
+  source.resolved_path = resolve_scenario_path(scenario_folder, source.path);
   source.offset = file.optional_or("offset", Vec3(Vec3::Zero()), std::mem_fn(&YamlReader::vec3));
   source.line = file.line();
   return source;
@@ -177,6 +173,13 @@ MapSpec read_map_spec(const YamlReader& map, const std::string& scenario_folder)
     spec.objects = read_objects(*objects, scenario_folder);
   }
   return spec;
+}
+
+std::string resolve_scenario_path(const std::string& scenario_folder, const std::string& written) {
+  const std::filesystem::path path(written);
+  return path.is_absolute()
+             ? written
+             : (std::filesystem::path(scenario_folder) / path).lexically_normal().string();
 }
 
 }  // namespace tava

@@ -15,4 +15,7 @@ inline constexpr std::size_t kMaxMapObjects = 65535;
 // `scenario_folder`; the files themselves are read later, by build_map.
 MapSpec read_map_spec(const YamlReader& map, const std::string& scenario_folder);
 
+// A path as written in a scenario, made usable: relative paths are relative to its folder.
+std::string resolve_scenario_path(const std::string& scenario_folder, const std::string& written);
+
 }  // namespace tava

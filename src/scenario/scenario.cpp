@@ -98,18 +98,24 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
                      "(see docs/formats.md, \"Scenario files\")");
   }
   const YamlReader root(document, source);
-  root.expect_keys({"name", "map", "ugv", "uav", "tasks"});
+  root.expect_keys({"name", "map", "ugv", "uav", "tasks", "viewpoint_study"});
   Scenario scenario;
   scenario.source = source;
   scenario.name = root.required("name").text();
-  scenario.map =
-      read_map_spec(root.required("map"), std::filesystem::path(source).parent_path().string());
+  const std::string folder = std::filesystem::path(source).parent_path().string();
+  scenario.map = read_map_spec(root.required("map"), folder);
   scenario.ugv = read_ugv(root.required("ugv"));
   if (const auto uav = root.optional("uav")) {
     scenario.uav = read_uav(*uav);
   }
   if (const auto tasks = root.optional("tasks")) {
     scenario.tasks = read_tasks(*tasks);
+  }
+  if (const auto study = root.optional("viewpoint_study")) {
+    study->expect_keys({"viewpoints", "trials"});
+    scenario.viewpoint_study = ViewpointStudySpec{
+        resolve_scenario_path(folder, study->required("viewpoints").text()),
+        resolve_scenario_path(folder, study->required("trials").text()), study->line()};
   }
   return scenario;
 }

@@ -354,5 +354,22 @@ TEST(ParseScenarioErrors, EveryPrefixOfAShippedScenarioLoadsOrFailsCleanly) {
   expect_every_prefix_loads_or_fails_cleanly(read_file_bytes(path, 1 << 20), path, 3);
 }
 
+TEST(ParseScenario, ViewpointStudyPathsAreResolvedAgainstTheScenarioFolder) {
+  const std::string text = kValidScenario +
+                           "viewpoint_study:\n"
+                           "  viewpoints: ../data/viewpoints.csv\n"
+                           "  trials: /abs/trials.csv\n";
+  const Scenario scenario = parse_scenario(text, "scenarios/test.yaml");
+  ASSERT_TRUE(scenario.viewpoint_study);
+  EXPECT_EQ(scenario.viewpoint_study->viewpoints, "data/viewpoints.csv");
+  EXPECT_EQ(scenario.viewpoint_study->trials, "/abs/trials.csv");
+  EXPECT_EQ(scenario.viewpoint_study->line, 25);
+  EXPECT_FALSE(parse_scenario(kValidScenario, "test.yaml").viewpoint_study);
+  EXPECT_TRUE(rejects(kValidScenario + "viewpoint_study: {viewpoints: a.csv}\n", 24,
+                      {"viewpoint_study", "trials"}));
+  EXPECT_TRUE(rejects(
+      kValidScenario + "viewpoint_study: {viewpoints: a.csv, trials: b.csv, x: 1}\n", 24, {"x"}));
+}
+
 }  // namespace
 }  // namespace tava

@@ -63,6 +63,13 @@ struct TaskSpec {
   TaskFrame frame() const { return TaskFrame(point, heading); }
 };
 
+// The viewpoint study whose manifolds value the views of this scenario's tasks.
+struct ViewpointStudySpec {
+  std::string viewpoints;  // viewpoints.csv, resolved against the scenario's folder
+  std::string trials;      // trials.csv, likewise
+  int line = 0;
+};
+
 struct Scenario {
   std::string name;
   std::string source;  // the file it was loaded from
@@ -70,6 +77,7 @@ struct Scenario {
   UgvSpec ugv;
   UavSpec uav;
   std::vector<TaskSpec> tasks;
+  std::optional<ViewpointStudySpec> viewpoint_study;  // none: viewpoints cannot be valued
 
   // The task with this name, or nullptr.
   const TaskSpec* find_task(const std::string& task_name) const;
