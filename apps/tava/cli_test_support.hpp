@@ -57,7 +57,7 @@ class CliTest : public ::testing::Test {
 
   // Writes `text` to `name` in the scratch folder and returns its path.
   fs::path write(const std::string& name, const std::string& text) const {
-    const fs::path path = work_ / name;
+    fs::path path = work_ / name;
     std::ofstream(path) << text;
     return path;
   }
