@@ -118,6 +118,7 @@ int run_cluster(const ClusterOptions& options) {
   const int n = static_cast<int>(samples.rows());
 
   std::vector<std::string> names;
+  names.reserve(columns.size());
   for (const std::size_t column : columns) names.push_back(table.header()[column]);
   const Eigen::VectorXd variances = column_variances(samples);
   if (metric == DistanceMetric::kStandardizedEuclidean) {

@@ -8,6 +8,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include "map/segment_sight.hpp"
+
 namespace tava::reference {
 
 std::vector<float> squared_distance_transform(const std::vector<std::uint8_t>& occupied,
@@ -110,19 +112,7 @@ RayHit cast_ray(const VoxelMap& map, const Vec3& origin, const Vec3& direction, 
 }
 
 LineOfSight line_of_sight(const VoxelMap& map, const Vec3& from, const Vec3& to) {
-  LineOfSight sight;
-  const Vec3 segment = to - from;
-  if (segment.norm() > 0.0) {
-    sight.blocker = reference::cast_ray(map, from, segment, segment.norm());
-  } else if (const auto voxel = map.geometry().voxel_containing(from);
-             voxel && map.occupied(*voxel)) {
-    sight.blocker.hit = true;
-    sight.blocker.voxel = *voxel;
-    sight.blocker.point = from;
-    sight.blocker.object = map.object_at(*voxel);
-  }
-  sight.clear = !sight.blocker.hit;
-  return sight;
+  return detail::segment_line_of_sight(map, from, to, &reference::cast_ray);
 }
 
 ScalarField visibility_field(const VoxelMap& map, const VisibilityConfig& config) {

@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "map/segment_sight.hpp"
 #include "map/voxel_walk.hpp"
 
 namespace tava {
@@ -138,21 +139,7 @@ LineOfSight line_of_sight(const VoxelMap& map, const Vec3& from, const Vec3& to)
   if (!from.allFinite() || !to.allFinite()) {
     throw std::invalid_argument("line_of_sight: the end points must be finite");
   }
-  LineOfSight sight;
-  const Vec3 segment = to - from;
-  const double length = segment.norm();
-  if (length > 0.0) {
-    sight.blocker = cast_ray(map, from, segment, length);
-  } else if (const auto voxel = map.geometry().voxel_containing(from);
-             voxel && map.occupied(*voxel)) {
-    // A segment of one point: blocked only by the voxel it lies in.
-    sight.blocker.hit = true;
-    sight.blocker.voxel = *voxel;
-    sight.blocker.point = from;
-    sight.blocker.object = map.object_at(*voxel);
-  }
-  sight.clear = !sight.blocker.hit;
-  return sight;
+  return detail::segment_line_of_sight(map, from, to, &cast_ray);
 }
 
 }  // namespace tava

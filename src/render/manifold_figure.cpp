@@ -297,6 +297,7 @@ void draw_panel(SvgDocument& svg, const ManifoldPanel& panel, const ManifoldFigu
   std::sort(ticks.begin(), ticks.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<double> label_y;
+  label_y.reserve(ticks.size());
   for (const auto& [y, manifold] : ticks) {
     label_y.push_back(label_y.empty() ? y : std::max(y, label_y.back() + kLabelGap));
   }
@@ -333,8 +334,9 @@ std::string render_manifold_figure(const std::vector<ManifoldPanel>& panels,
     svg.text(kMargin, kMargin + 16.0, config.title, 18.0, R"(font-weight="bold")");
   }
   for (std::size_t k = 0; k < panels.size(); ++k) {
+    const std::size_t row = k / columns;  // panels fill the grid row by row
     const double left = kMargin + static_cast<double>(k % columns) * cell_width;
-    const double top = kMargin + title_height + static_cast<double>(k / columns) * cell_height;
+    const double top = kMargin + title_height + static_cast<double>(row) * cell_height;
     draw_panel(svg, panels[k], config, left, top);
   }
   return svg.str();
