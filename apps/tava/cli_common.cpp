@@ -59,17 +59,20 @@ ScalarField compute_field(FieldName field, const LoadedMap& loaded, double& elap
   return result;
 }
 
-void write_json(const nlohmann::json& result, const std::string& out_path) {
-  const std::string text = result.dump(2) + "\n";
+void write_text(const std::string& text, const std::string& out_path) {
   if (out_path.empty()) {
     std::cout << text;
     return;
   }
-  std::ofstream out(out_path, std::ios::trunc);
+  std::ofstream out(out_path, std::ios::trunc | std::ios::binary);
   out << text;
   if (!out) {
     throw std::runtime_error(out_path + ": cannot write");
   }
+}
+
+void write_json(const nlohmann::json& result, const std::string& out_path) {
+  write_text(result.dump(2) + "\n", out_path);
 }
 
 MapMarkers markers_of(const Scenario& scenario) {

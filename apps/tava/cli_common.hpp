@@ -54,6 +54,9 @@ const std::map<std::string, FieldName>& field_names();
 // `elapsed_ms` receives the time it took.
 ScalarField compute_field(FieldName field, const LoadedMap& loaded, double& elapsed_ms);
 
+// Writes `text` to `out_path`, or to stdout when the path is empty; throws when it cannot.
+void write_text(const std::string& text, const std::string& out_path);
+
 // Writes `result` as indented JSON to `out_path`, or to stdout when the path is empty.
 void write_json(const nlohmann::json& result, const std::string& out_path);
 

@@ -1,7 +1,6 @@
 // `tava map render --scenario S --out F.svg [--field distance|visibility --z H]`.
 #include <spdlog/spdlog.h>
 
-#include <fstream>
 #include <stdexcept>
 
 #include "cli_common.hpp"
@@ -42,11 +41,7 @@ int run_map_render(const MapRenderOptions& options) {
       throw UsageError(error.what());
     }
   }
-  std::ofstream out(options.out, std::ios::trunc);
-  out << svg;
-  if (!out) {
-    throw std::runtime_error(options.out + ": cannot write");
-  }
+  write_text(svg, options.out);
   spdlog::info("wrote {}", options.out);
   return 0;
 }

@@ -5,7 +5,6 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
-#include <fstream>
 
 #include "cli_common.hpp"
 #include "tava/core/angles.hpp"
@@ -174,9 +173,7 @@ int run_study_analyze(const StudyAnalyzeOptions& options) {
   if (!options.figure.empty()) {
     ManifoldFigureConfig figure;
     figure.title = "Viewpoint manifolds: " + options.trials;
-    std::ofstream out(options.figure, std::ios::trunc);
-    out << render_manifold_figure(figure_panels(result, viewpoints), figure);
-    if (!out) throw std::runtime_error(options.figure + ": cannot write");
+    write_text(render_manifold_figure(figure_panels(result, viewpoints), figure), options.figure);
     spdlog::info("wrote {}", options.figure);
   }
   return 0;

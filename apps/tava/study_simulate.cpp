@@ -3,8 +3,6 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <fstream>
-#include <iostream>
 
 #include "cli_common.hpp"
 #include "tava/viewpoint/study_simulation.hpp"
@@ -24,13 +22,7 @@ int run_study_simulate(const StudySimulateOptions& options) {
   const TrialTable trials =
       simulate_study(viewpoints, paper_latent_field(), options.subjects, options.seed);
   const std::string text = format_trials_csv(trials, viewpoints);
-  if (options.out.empty()) {
-    std::cout << text;
-  } else {
-    std::ofstream out(options.out, std::ios::trunc | std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error(options.out + ": cannot write");
-  }
+  write_text(text, options.out);
   spdlog::info("simulated {} subjects, {} trials over {} viewpoints (seed {}){}", options.subjects,
                trials.trials.size(), viewpoints.viewpoints.size(), options.seed,
                options.out.empty() ? "" : "; wrote " + options.out);

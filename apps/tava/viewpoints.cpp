@@ -4,7 +4,6 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
-#include <fstream>
 
 #include "cli_common.hpp"
 #include "tava/core/angles.hpp"
@@ -61,13 +60,12 @@ void write_figure(const LoadedMap& loaded, const QualityMap& quality, const Task
   MapMarkers markers = markers_of(loaded.scenario);
   markers.tasks.push_back({fmt::format("best view (M{}, {:.2f})", best.manifold_rank, best.reward),
                            best.position, task.heading});
-  const std::string svg =
-      render_field_slice(loaded.map, quality.reward, best.position.z(),
-                         fmt::format("viewpoint reward for {} ({})", task.name, task.affordance),
-                         markers, {960.0, loaded.scenario.name});
-  std::ofstream out(path, std::ios::trunc);
-  out << svg;
-  if (!out) throw std::runtime_error(path + ": cannot write");
+  // The colour bar's label stays short; the task goes into the title.
+  const std::string title =
+      fmt::format("{}, task {} ({})", loaded.scenario.name, task.name, task.affordance);
+  write_text(render_field_slice(loaded.map, quality.reward, best.position.z(), "viewpoint reward",
+                                markers, {960.0, title}),
+             path);
 }
 
 int run_viewpoints(const ViewpointsOptions& options) {
