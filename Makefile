@@ -10,7 +10,7 @@ DEMO_OUT    ?= out
 SOURCES      = $(shell git ls-files '*.cpp' '*.hpp' 2>/dev/null || find include src apps bench fuzz -name '*.[ch]pp')
 
 .PHONY: all setup build build-asan test test-release test-asan demo bench format format-check \
-        lint fuzz clean
+        lint fuzz validate clean
 
 all: build
 
@@ -60,6 +60,10 @@ bench: build
 	  --edt-grid $(DEMO_OUT)/edt-grid.npy --linkage-samples $(DEMO_OUT)/linkage-samples.npy \
 	  --out docs/performance.md
 	@echo "wrote docs/performance.md"
+
+# The tethered-motion experiments in the simulator: rewrites their section of docs/validation.md.
+validate: build
+	@$(PYTHON) scripts/validate_tether.py --tava $(BUILD)/tava --work $(DEMO_OUT)/validation
 
 format: setup
 	@clang-format -i $(SOURCES)

@@ -49,6 +49,28 @@ ROWS = [
     ("visibility field, OpenMP", "indoor scenario, all cores vs 1 thread",
      "BM_VisibilityFieldParallel/real_time", "BM_VisibilityField", "time",
      "(speed-up from threads)", None),
+    # Tether: reference None where the kernel has no peer (the row gives its figure alone).
+    ("tether localization", "one sample, catenary model (vs the numerical half-catenary)",
+     "BM_LocalizeCatenary", "BM_LocalizeCatenaryNumerical", "time", "≤ 1 µs",
+     lambda ratio, fast: fast <= 1e-6),
+    ("tether localization, straight", "one sample, straight model (vs catenary)",
+     "BM_LocalizeStraight", "BM_LocalizeCatenary", "time", "(the catenary correction's cost)",
+     None),
+    ("control tick", "PathFollower::tick, 2 contacts, catenary, position primitive + view",
+     "BM_PathFollowerTick", None, "time", "≤ 20 µs", lambda ratio, fast: fast <= 20e-6),
+    ("control tick, velocity", "the same with the velocity primitive",
+     "BM_PathFollowerTickVelocity", None, "time", "≤ 20 µs", lambda ratio, fast: fast <= 20e-6),
+    # Planning: the min-risk field against the plain Dijkstra on the same grid and moves.
+    ("min-risk field", "indoor scenario at 0.1 m, 27 components, all elements, tether label, 1 thread",
+     "BM_MinRiskFieldIndoor/iterations:2", "BM_PlainDijkstraIndoor", "time", "≤ 3 s (aim 1 s)",
+     lambda ratio, fast: fast <= 3.0),
+    # The simulator: metric "rtf" gives its real_time_factor counter (simulated s per wall s).
+    ("simulator, hover", "iros-column, take-off and 60 s of hover, default SimConfig",
+     "BM_SimHover60s/real_time", None, "rtf", "≫ 100× real time",
+     lambda ratio, fast: fast >= 100.0),
+    ("simulator, transit", "iros-column, behind the shaft (2 contacts) and back, landing",
+     "BM_SimTransit/real_time", None, "rtf", "≫ 100× real time",
+     lambda ratio, fast: fast >= 100.0),
 ]
 
 
@@ -96,7 +118,9 @@ def format_seconds(seconds: float) -> str:
         return f"{seconds:.2f} s"
     if seconds >= 1e-3:
         return f"{seconds * 1e3:.1f} ms"
-    return f"{seconds * 1e6:.1f} µs"
+    if seconds >= 1e-6:
+        return f"{seconds * 1e6:.1f} µs"
+    return f"{seconds * 1e9:.0f} ns"
 
 
 def cpu_name() -> str:
@@ -150,6 +174,17 @@ def main() -> None:
             lines.append(f"| {label} | {case} | (benchmark {fast_name} missing) | | | {target} | |")
             continue
         fast_seconds = seconds_per_iteration(fast)
+        if metric == "rtf":
+            factor = fast["real_time_factor"]
+            met = "" if predicate is None else ("yes" if predicate(None, factor) else "**no**")
+            lines.append(f"| {label} | {case} | {factor:,.0f}× real time "
+                         f"({format_seconds(fast_seconds)}) | — | | {target} | {met} |")
+            continue
+        if reference_name is None:
+            met = "" if predicate is None else ("yes" if predicate(None, fast_seconds) else "**no**")
+            lines.append(f"| {label} | {case} | {format_seconds(fast_seconds)} | — | | {target} | "
+                         f"{met} |")
+            continue
         if reference_name in scipy_references:
             reference_seconds = scipy_references[reference_name]
             reference_text = f"SciPy {format_seconds(reference_seconds)}"

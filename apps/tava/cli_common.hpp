@@ -36,6 +36,9 @@ void add_cluster(CLI::App& app, CommandList& commands);
 void add_study_simulate(CLI::App& study_command, CommandList& commands);
 void add_study_analyze(CLI::App& study_command, CommandList& commands);
 void add_viewpoints(CLI::App& app, CommandList& commands);
+void add_tether_contacts(CLI::App& tether_command, CommandList& commands);
+void add_fly(CLI::App& app, CommandList& commands);
+void add_plan(CLI::App& app, CommandList& commands);
 
 // A scenario with its map built, and how long each step took.
 struct LoadedMap {

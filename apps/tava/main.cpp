@@ -57,6 +57,11 @@ int main(int argc, char** argv) {
   tava::cli::add_study_simulate(*study, commands);
   tava::cli::add_study_analyze(*study, commands);
   tava::cli::add_viewpoints(app, commands);
+  tava::cli::add_plan(app, commands);
+  tava::cli::add_fly(app, commands);
+  CLI::App* tether = app.add_subcommand("tether", "plan the tether's contacts along a path");
+  tether->require_subcommand(1);
+  tava::cli::add_tether_contacts(*tether, commands);
 
   try {
     app.parse(argc, argv);

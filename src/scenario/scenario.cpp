@@ -7,6 +7,7 @@
 #include <map>
 
 #include "scenario/map_spec_reader.hpp"
+#include "scenario/risk_config_reader.hpp"
 #include "scenario/yaml_document.hpp"
 #include "scenario/yaml_reader.hpp"
 #include "tava/core/angles.hpp"
@@ -32,7 +33,7 @@ UgvSpec read_ugv(const YamlReader& ugv) {
 
 UavSpec read_uav(const YamlReader& uav) {
   uav.expect_keys({"radius", "max_tether_length", "max_elevation_rate", "max_azimuth_rate",
-                   "max_yaw_rate", "max_gimbal_rate", "max_reel_rate"});
+                   "max_yaw_rate", "max_gimbal_rate", "max_reel_rate", "hover_height"});
   const auto positive = std::mem_fn(&YamlReader::positive_number);
   UavSpec spec;
   spec.radius =
@@ -44,6 +45,7 @@ UavSpec read_uav(const YamlReader& uav) {
   spec.max_yaw_rate = uav.optional_or("max_yaw_rate", spec.max_yaw_rate, positive);
   spec.max_gimbal_rate = uav.optional_or("max_gimbal_rate", spec.max_gimbal_rate, positive);
   spec.max_reel_rate = uav.optional_or("max_reel_rate", spec.max_reel_rate, positive);
+  spec.hover_height = uav.optional_or("hover_height", spec.hover_height, positive);
   return spec;
 }
 
@@ -98,7 +100,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
                      "(see docs/formats.md, \"Scenario files\")");
   }
   const YamlReader root(document, source);
-  root.expect_keys({"name", "map", "ugv", "uav", "tasks", "viewpoint_study"});
+  root.expect_keys({"name", "map", "ugv", "uav", "tasks", "viewpoint_study", "risk"});
   Scenario scenario;
   scenario.source = source;
   scenario.name = root.required("name").text();
@@ -116,6 +118,9 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
     scenario.viewpoint_study = ViewpointStudySpec{
         resolve_scenario_path(folder, study->required("viewpoints").text()),
         resolve_scenario_path(folder, study->required("trials").text()), study->line()};
+  }
+  if (const auto risk = root.optional("risk")) {
+    scenario.risk = read_risk_config(*risk);
   }
   return scenario;
 }

@@ -6,9 +6,11 @@
 #include <vector>
 
 #include "tava/core/frames.hpp"
+#include "tava/core/rate_limits.hpp"
 #include "tava/map/primitives.hpp"
 #include "tava/map/visibility_field.hpp"
 #include "tava/map/voxel_map.hpp"
+#include "tava/risk/risk_model.hpp"
 
 namespace tava {
 
@@ -52,6 +54,10 @@ struct UavSpec {
   double max_yaw_rate = 0.4;         // rad/s
   double max_gimbal_rate = 0.3;      // rad/s
   double max_reel_rate = 0.5;        // m/s of tether paid out or reeled in
+  double hover_height = 1.0;         // take-off climbs this far above the reel, metres
+  RateLimits rate_limits() const {
+    return {max_reel_rate, max_elevation_rate, max_azimuth_rate, max_yaw_rate, max_gimbal_rate};
+  }
 };
 
 struct TaskSpec {
@@ -78,6 +84,7 @@ struct Scenario {
   UavSpec uav;
   std::vector<TaskSpec> tasks;
   std::optional<ViewpointStudySpec> viewpoint_study;  // none: viewpoints cannot be valued
+  RiskConfig risk;  // the risk elements and their mappings; defaults: config/risk-default.yaml
 
   // The task with this name, or nullptr.
   const TaskSpec* find_task(const std::string& task_name) const;

@@ -1,0 +1,260 @@
+// `tava fly --scenario S --path P.txt [--primitive position|velocity] [--seed K] --out F.json`:
+// plans the tether contacts of a path, flies it in the simulator on tether-based localization
+// alone, and reports the flight against ground truth: cross-track and localization error,
+// contacts planned and formed, smoothness, duration and every event.
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <fstream>
+#include <numbers>
+
+#include "cli_common.hpp"
+#include "path_check.hpp"
+#include "plan_pipeline.hpp"
+#include "tava/assist/executor.hpp"
+#include "tava/assist/flight_metrics.hpp"
+#include "tava/core/angles.hpp"
+#include "tava/core/error.hpp"
+#include "tava/sim/tethered_uav_sim.hpp"
+#include "tava/tether/contact_planner.hpp"
+
+namespace tava::cli {
+namespace {
+
+struct FlyOptions {
+  std::string scenario;
+  std::string path;
+  std::string out;
+  std::string trace;
+  std::string task;
+  PrimitiveKind primitive = PrimitiveKind::kPosition;
+  LocalizationModel localization = LocalizationModel::kCatenary;
+  std::uint64_t seed = 1;
+  double hold = 0.0;
+  double hover_wander = SimConfig{}.hover_wander;
+  double smoothness_step = 0.5;
+  double plausibility_margin = 1.0;  // m beyond the map an estimate may lie before it is a fault
+  bool contact_slip = true;
+};
+
+// What the observer gathers from every control tick, against the simulator's ground truth.
+struct FlightRecord {
+  ErrorSummary cross_track;
+  ErrorSummary localization;
+  std::vector<Vec3> trajectory;  // true positions while on the path
+  Vec3 hold_truth_sum = Vec3::Zero();
+  Vec3 hold_estimate_sum = Vec3::Zero();
+  std::size_t hold_samples = 0;
+  double path_start_time = -1.0;
+  double path_end_time = -1.0;
+  std::size_t max_follower_contacts = 0;
+  std::size_t cone_ticks = 0;  // ticks the composite primitive flew by position control
+};
+
+const TaskSpec* view_task(const Scenario& scenario, const std::string& name) {
+  if (name.empty()) return scenario.tasks.empty() ? nullptr : &scenario.tasks.front();
+  if (const TaskSpec* task = scenario.find_task(name)) return task;
+  throw InputError(scenario.source, "no task '" + name + "' to look at");
+}
+
+nlohmann::json events_json(const TetheredUavSim& sim) {
+  nlohmann::json events = nlohmann::json::array();
+  for (const SimEvent& event : sim.events()) {
+    events.push_back({{"time_s", event.time},
+                      {"kind", to_string(event.kind)},
+                      {"position", json_of(event.position)},
+                      {"object", event.object}});
+  }
+  return events;
+}
+
+std::size_t count_events(const TetheredUavSim& sim, SimEvent::Kind kind) {
+  std::size_t count = 0;
+  for (const SimEvent& event : sim.events()) count += event.kind == kind ? 1U : 0U;
+  return count;
+}
+
+int run_fly(const FlyOptions& options) {
+  const LoadedMap loaded = load_map(options.scenario);
+  const Scenario& scenario = loaded.scenario;
+  const CheckedPath path = load_checked_path(loaded, options.path);
+  const TaskSpec* task = view_task(scenario, options.task);
+  const Vec3 view_target = task != nullptr ? task->point : path.waypoints.back();
+  const Vec3 reel = scenario.ugv.reel_position();
+
+  auto start = std::chrono::steady_clock::now();
+  ContactPlannerConfig planner_config;
+  planner_config.max_tether_length = scenario.uav.max_tether_length;
+  const ContactPlan plan = plan_contacts(loaded.map, reel, path.waypoints, planner_config);
+  const double plan_ms = milliseconds_since(start);
+  spdlog::info("planned {} waypoints: {} contact events, at most {} contacts at once",
+               plan.waypoints.size(), plan.events.size(), plan.max_contact_count);
+
+  SimConfig sim_config;
+  sim_config.seed = options.seed;
+  sim_config.hover_wander = options.hover_wander;
+  sim_config.contact_slip = options.contact_slip;
+  sim_config.take_off_height = scenario.uav.hover_height;
+  TetheredUavSim sim(loaded.map, reel, scenario.uav.radius, scenario.uav.max_tether_length,
+                     scenario.uav.rate_limits(), sim_config);
+  ExecutorConfig executor_config;
+  executor_config.follower.primitive = options.primitive;
+  executor_config.follower.localization = options.localization;
+  // Localization has failed when it puts the UAV inside an obstacle or well outside the map
+  // (beyond the margin that sag, noise and wander explain near the map's sides).
+  executor_config.estimate_plausible =
+      [&loaded, margin = options.plausibility_margin](const Vec3& estimate) {
+        const GridGeometry& geometry = loaded.map.geometry();
+        const Vec3 low = geometry.origin - Vec3::Constant(margin);
+        const Vec3 high = geometry.max_corner() + Vec3::Constant(margin);
+        if ((estimate.array() < low.array()).any() || (estimate.array() > high.array()).any()) {
+          return false;
+        }
+        const std::optional<Index3> voxel = geometry.voxel_containing(estimate);
+        return !voxel || !loaded.map.occupied(*voxel);
+      };
+  Executor executor(sim, executor_config);
+
+  start = std::chrono::steady_clock::now();
+  FlightRecord record;
+  std::ofstream trace;
+  if (!options.trace.empty()) {
+    trace.open(options.trace, std::ios::trunc);
+    if (!trace) throw std::runtime_error(options.trace + ": cannot write");
+    trace << "time_s,true_x,true_y,true_z,estimate_x,estimate_y,estimate_z,waypoint,"
+             "planned_contacts,sim_contacts\n";
+  }
+  const ExecutionResult take_off = executor.take_off();
+  ExecutionResult flight = take_off;
+  if (take_off.outcome == ExecutionOutcome::kCompleted) {
+    const auto observe = [&](const Telemetry& telemetry, const FollowerStatus& status) {
+      const Vec3& truth = sim.true_position();
+      const bool on_path = status.waypoint >= 1 && !status.finished;
+      if (on_path) {
+        if (record.path_start_time < 0.0) record.path_start_time = telemetry.time;
+        record.cross_track.add(cross_track_error(truth, path.waypoints));
+        record.localization.add((status.estimate - truth).norm());
+        record.trajectory.push_back(truth);
+      }
+      if (status.finished) {
+        if (record.path_end_time < 0.0) record.path_end_time = telemetry.time;
+        record.hold_truth_sum += truth;
+        record.hold_estimate_sum += status.estimate;
+        ++record.hold_samples;
+      }
+      if (status.used_position_in_cone) ++record.cone_ticks;
+      record.max_follower_contacts = std::max(record.max_follower_contacts, status.contact_count);
+      if (trace.is_open()) {
+        trace << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{}\n",
+                             telemetry.time, truth.x(), truth.y(), truth.z(), status.estimate.x(),
+                             status.estimate.y(), status.estimate.z(), status.waypoint,
+                             status.contact_count, sim.tether_contacts().size());
+      }
+    };
+    flight = executor.follow(plan.waypoints, view_target, options.hold, observe);
+  }
+  const double fly_ms = milliseconds_since(start);
+
+  const std::size_t collisions = count_events(sim, SimEvent::Kind::kCollision);
+  nlohmann::json hold = nullptr;
+  if (record.hold_samples > 0) {
+    const double samples = static_cast<double>(record.hold_samples);
+    const Vec3 mean_truth = record.hold_truth_sum / samples;
+    const Vec3 mean_estimate = record.hold_estimate_sum / samples;
+    hold = {{"duration_s", samples * sim.telemetry_period()},
+            {"mean_position", json_of(mean_truth)},
+            {"position_error_m", (mean_truth - path.waypoints.back()).norm()},
+            {"mean_estimate", json_of(mean_estimate)},
+            {"localization_error_m", (mean_estimate - mean_truth).norm()}};
+  }
+  const double duration = record.path_start_time >= 0.0 && record.path_end_time >= 0.0
+                              ? record.path_end_time - record.path_start_time
+                              : 0.0;
+  const nlohmann::json result = {
+      {"scenario", scenario.name},
+      {"path", options.path},
+      {"waypoints", path.waypoints.size()},
+      {"primitive", options.primitive == PrimitiveKind::kPosition ? "position" : "velocity"},
+      {"localization",
+       options.localization == LocalizationModel::kCatenary ? "catenary" : "straight"},
+      {"seed", options.seed},
+      {"completed", flight.outcome == ExecutionOutcome::kCompleted},
+      {"outcome", to_string(flight.outcome)},
+      {"reason", flight.reason},
+      {"waypoints_reached", flight.waypoints_reached},
+      {"duration_s", duration},
+      {"cross_track_error_m",
+       {{"mean", record.cross_track.mean()}, {"max", record.cross_track.max}}},
+      {"localization_error_m",
+       {{"mean", record.localization.mean()}, {"max", record.localization.max}}},
+      {"smoothness_deg",
+       rad_to_deg(trajectory_smoothness(record.trajectory, options.smoothness_step))},
+      {"smoothness_step_m", options.smoothness_step},
+      {"contacts",
+       {{"planned_max", plan.max_contact_count},
+        {"planned_events", plan.events.size()},
+        {"formed", count_events(sim, SimEvent::Kind::kContactFormed)},
+        {"released", count_events(sim, SimEvent::Kind::kContactReleased)},
+        {"forbidden", count_events(sim, SimEvent::Kind::kForbiddenContact)}}},
+      {"position_in_cone_ticks", record.cone_ticks},
+      {"collisions", collisions},
+      {"hold", hold},
+      {"events", events_json(sim)},
+      {"simulated_s", sim.time()},
+      {"timings_ms",
+       {{"load", loaded.load_ms}, {"build", loaded.build_ms}, {"plan", plan_ms}, {"fly", fly_ms}}},
+  };
+  write_json(result, options.out);
+  spdlog::info(
+      "{}: {} ({} of {} waypoints), cross-track mean {:.3f} m max {:.3f} m, "
+      "localization mean {:.3f} m, {} contacts formed, {} collisions, {:.1f} s flown "
+      "in {:.0f} ms ({:.0f}x real time)",
+      options.path, to_string(flight.outcome), flight.waypoints_reached, path.waypoints.size(),
+      record.cross_track.mean(), record.cross_track.max, record.localization.mean(),
+      count_events(sim, SimEvent::Kind::kContactFormed), collisions, sim.time(), fly_ms,
+      sim.time() * 1000.0 / std::max(fly_ms, 1e-3));
+  if (!flight.reason.empty()) spdlog::warn("{}", flight.reason);
+  return 0;
+}
+
+}  // namespace
+
+void add_fly(CLI::App& app, CommandList& commands) {
+  auto options = std::make_shared<FlyOptions>();
+  CLI::App* command =
+      app.add_subcommand("fly", "plan a path's tether contacts and fly it in the simulator");
+  command->add_option("--scenario", options->scenario, "scenario file (YAML)")->required();
+  command->add_option("--path", options->path, "path file: one waypoint 'x y z' per line")
+      ->required();
+  command->add_option("--out", options->out, "report (JSON); stdout when omitted");
+  command->add_option("--trace", options->trace, "per-tick trace (CSV)");
+  command->add_option("--task", options->task, "task the camera looks at (default: the first)");
+  const std::map<std::string, PrimitiveKind> primitives = {{"position", PrimitiveKind::kPosition},
+                                                           {"velocity", PrimitiveKind::kVelocity}};
+  command->add_option("--primitive", options->primitive, "motion primitive")
+      ->transform(CLI::CheckedTransformer(primitives, CLI::ignore_case));
+  const std::map<std::string, LocalizationModel> models = {
+      {"catenary", LocalizationModel::kCatenary}, {"straight", LocalizationModel::kStraight}};
+  command->add_option("--localization", options->localization, "localization model")
+      ->transform(CLI::CheckedTransformer(models, CLI::ignore_case));
+  command->add_option("--seed", options->seed, "simulator seed");
+  command->add_option("--hold", options->hold, "seconds to hold at the last waypoint")
+      ->check(CLI::Range(0.0, 3600.0));
+  command
+      ->add_option("--hover-wander", options->hover_wander,
+                   "hover disturbance, per-axis std. dev. in metres")
+      ->check(CLI::Range(0.0, 2.0));
+  command->add_flag("!--no-slip", options->contact_slip, "contacts do not slip along edges");
+  command
+      ->add_option("--plausibility-margin", options->plausibility_margin,
+                   "hold when the estimate leaves the map by more than this, metres")
+      ->check(CLI::Range(0.0, 100.0));
+  command
+      ->add_option("--smoothness-step", options->smoothness_step,
+                   "resample the trajectory every this many metres for smoothness")
+      ->check(CLI::Range(0.01, 10.0));
+  commands.push_back({command, [options] { return run_fly(*options); }});
+}
+
+}  // namespace tava::cli

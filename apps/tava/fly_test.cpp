@@ -1,0 +1,128 @@
+// `tava fly` and `tava plan`: their reports on small cases, and their errors.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli_test_support.hpp"
+
+namespace {
+
+using tava::cli_test::CliTest;
+using tava::cli_test::CommandResult;
+using tava::cli_test::read_file;
+
+const std::string kSource = TAVA_SOURCE_DIR;
+const std::string kLab = kSource + "/scenarios/motion-lab.yaml";
+
+TEST_F(CliTest, FlyReportsTheFlightAgainstGroundTruth) {
+  const std::string trace = (work_ / "trace.csv").string();
+  const CommandResult result =
+      tava("fly --scenario " + kLab + " --path " + kSource +
+           "/scenarios/paths/motion-lab/path2-3m.txt --seed 3 --hold 2 --trace " + trace);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const nlohmann::json json = nlohmann::json::parse(result.out);
+  EXPECT_TRUE(json["completed"].get<bool>()) << json["reason"];
+  EXPECT_EQ(json["outcome"], "completed");
+  EXPECT_EQ(json["waypoints"], 2);
+  EXPECT_EQ(json["waypoints_reached"], 2);
+  EXPECT_EQ(json["primitive"], "position");
+  EXPECT_EQ(json["localization"], "catenary");
+  EXPECT_GT(json["duration_s"].get<double>(), 5.0);
+  const double mean = json["cross_track_error_m"]["mean"].get<double>();
+  EXPECT_GT(mean, 0.0);
+  EXPECT_LE(mean, json["cross_track_error_m"]["max"].get<double>());
+  EXPECT_GT(json["localization_error_m"]["mean"].get<double>(), 0.0);
+  EXPECT_EQ(json["collisions"], 0);
+  EXPECT_EQ(json["contacts"]["planned_max"], 0);
+  ASSERT_TRUE(json["hold"].is_object());
+  EXPECT_GE(json["hold"]["duration_s"].get<double>(), 2.0);
+  EXPECT_EQ(json["events"][0]["kind"], "take_off_done");
+  EXPECT_NE(read_file(trace).find("time_s,true_x"), std::string::npos);
+  // Deterministic for a seed.
+  const CommandResult again = tava("fly --scenario " + kLab + " --path " + kSource +
+                                   "/scenarios/paths/motion-lab/path2-3m.txt --seed 3 --hold 2");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(nlohmann::json::parse(again.out)["cross_track_error_m"], json["cross_track_error_m"]);
+}
+
+TEST_F(CliTest, FlyRejectsBadPathsAndOptions) {
+  const std::string short_path = write("short.txt", "0 0 1.5\n").string();
+  CommandResult result = tava("fly --scenario " + kLab + " --path " + short_path);
+  EXPECT_EQ(result.exit_code, 3);
+  EXPECT_NE(result.err.find("short.txt"), std::string::npos) << result.err;
+  const std::string words = write("words.txt", "0 0 1.5\n1 one 1.5\n").string();
+  result = tava("fly --scenario " + kLab + " --path " + words);
+  EXPECT_EQ(result.exit_code, 3);
+  EXPECT_NE(result.err.find("words.txt:2"), std::string::npos) << result.err;
+  const std::string floor = write("floor.txt", "0 0 1.5\n1 0 0.1\n").string();
+  result = tava("fly --scenario " + kLab + " --path " + floor);
+  EXPECT_EQ(result.exit_code, 3);
+  EXPECT_NE(result.err.find("floor.txt:2"), std::string::npos) << result.err;
+  const std::string fine = write("fine.txt", "0 0 1.5\n1 0 1.5\n").string();
+  EXPECT_EQ(tava("fly --scenario " + kLab + " --path " + fine + " --primitive sideways").exit_code,
+            2);
+  EXPECT_EQ(tava("fly --scenario " + kLab).exit_code, 2);
+}
+
+// A small room with one pillar and the shipped viewpoint study, so the planner runs in
+// milliseconds.
+std::string small_room(const std::string& study) {
+  return "name: small-room\n"
+         "map:\n"
+         "  bounds: {min: [0, 0, -0.2], max: [4, 3, 2.4]}\n"
+         "  resolution: 0.2\n"
+         "  objects:\n"
+         "    - {name: floor, ground: {height: 0.0}}\n"
+         "    - {name: pillar, box: {center: [2.0, 1.5, 1.2], size: [0.4, 0.4, 2.4]},\n"
+         "       tether_contact: true}\n"
+         "ugv:\n"
+         "  position: [0.6, 1.5, 0.0]\n"
+         "  reel_offset: [0.0, 0.0, 0.2]\n"
+         "uav: {radius: 0.2, max_tether_length: 8.0}\n"
+         "tasks:\n"
+         "  - {name: inspect, affordance: reachability, point: [3.2, 1.5, 0.3], heading_deg: 180}\n"
+         "viewpoint_study:\n"
+         "  viewpoints: " +
+         study + "/viewpoints.csv\n  trials: " + study + "/trials.csv\n";
+}
+
+TEST_F(CliTest, PlanChoosesAViewpointAndASafePath) {
+  const std::string scenario =
+      write("room.yaml", small_room(kSource + "/data/viewpoint-study")).string();
+  const CommandResult result = tava("plan --scenario " + scenario + " --task inspect");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const nlohmann::json json = nlohmann::json::parse(result.out);
+  EXPECT_EQ(json["task"]["name"], "inspect");
+  const double risk = json["risk"].get<double>();
+  EXPECT_GT(risk, 0.0);
+  EXPECT_LT(risk, 1.0);
+  // The breakdown (the formula on the planned path) and the search agree.
+  EXPECT_NEAR(risk, json["field_risk"].get<double>(), 1e-9);
+  EXPECT_NEAR(json["utility"].get<double>(), json["reward"].get<double>() / risk, 1e-9);
+  ASSERT_FALSE(json["path"].empty());
+  EXPECT_EQ(json["elements"].size(), 7U);
+  for (const nlohmann::json& waypoint : json["path"]) {
+    EXPECT_EQ(waypoint["element_risk"].size(), 7U);
+    EXPECT_LE(waypoint["static_length"].get<double>() + waypoint["effective_length"].get<double>(),
+              8.0);
+  }
+  for (const nlohmann::json& alternative : json["alternatives"]) {
+    EXPECT_LE(alternative["utility"].get<double>(), json["utility"].get<double>());
+  }
+  EXPECT_GT(json["search"]["expanded_states"].get<int>(), 0);
+}
+
+TEST_F(CliTest, PlanErrors) {
+  const std::string scenario =
+      write("room.yaml", small_room(kSource + "/data/viewpoint-study")).string();
+  EXPECT_EQ(tava("plan --scenario " + scenario + " --task nothing").exit_code, 3);
+  // A start inside the pillar: no safe plan.
+  const CommandResult inside =
+      tava("plan --scenario " + scenario + " --task inspect --start 2,1.5,1");
+  EXPECT_EQ(inside.exit_code, 4);
+  EXPECT_NE(inside.err.find("start"), std::string::npos) << inside.err;
+  EXPECT_EQ(tava("plan --scenario " + scenario + " --task inspect --start 2,1").exit_code, 2);
+}
+
+}  // namespace

@@ -1,0 +1,77 @@
+// `tava plan --scenario S --task T [--start x,y,z] --out plan.json`: the viewpoint of best
+// utility (reward / risk) for a task, the minimum-risk path there with its tether contacts,
+// the risk breakdown, the alternatives considered, and timings.
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+
+#include "cli_common.hpp"
+#include "plan_pipeline.hpp"
+#include "task_views.hpp"
+#include "tava/core/angles.hpp"
+
+namespace tava::cli {
+namespace {
+
+struct PlanOptions {
+  std::string scenario;
+  std::string task;
+  std::string out;
+  std::vector<double> start;
+  std::size_t alternatives = 4;
+  double discount = -1.0;
+};
+
+int run_plan(const PlanOptions& options) {
+  const auto clock = std::chrono::steady_clock::now();
+  const LoadedMap loaded = load_map(options.scenario);
+  const TaskSpec& task = find_task_or_fail(loaded.scenario, options.task);
+  const PlanningSetup setup(loaded);
+  const Vec3 start = options.start.empty()
+                         ? setup.default_start()
+                         : Vec3(options.start[0], options.start[1], options.start[2]);
+  TaskPlannerConfig config;
+  config.selection.alternatives = options.alternatives;
+  config.selection.discount = options.discount;
+  const TaskViews views = setup.views_of(task);
+  const TaskPlan plan = setup.plan(start, views, config);
+  nlohmann::json result = plan_json(loaded, setup, task, start, views, plan);
+  result["timings_ms"]["total"] = milliseconds_since(clock);
+  write_json(result, options.out);
+  spdlog::info(
+      "{}: viewpoint ({:.2f}, {:.2f}, {:.2f}) reward {:.3f}, risk {:.3f}, utility "
+      "{:.3f}; {} waypoints, {} contacts at most; {} alternatives; {:.0f} ms",
+      task.name, plan.best.candidate.position.x(), plan.best.candidate.position.y(),
+      plan.best.candidate.position.z(), plan.best.reward, plan.best.risk, plan.best.utility,
+      plan.contacts.waypoints.size(), plan.contacts.max_contact_count, plan.alternatives.size(),
+      milliseconds_since(clock));
+  return 0;
+}
+
+}  // namespace
+
+void add_plan(CLI::App& app, CommandList& commands) {
+  auto options = std::make_shared<PlanOptions>();
+  CLI::App* command = app.add_subcommand(
+      "plan", "choose the viewpoint of best reward/risk for a task and plan the path there");
+  command->add_option("--scenario", options->scenario, "scenario file (YAML)")->required();
+  command->add_option("--task", options->task, "task name (the scenario's tasks)")->required();
+  command->add_option("--out", options->out, "plan (JSON); stdout when omitted");
+  command
+      ->add_option("--start", options->start,
+                   "where the UAV is, x,y,z in metres (default: the hover point above the "
+                   "reel)")
+      ->delimiter(',')
+      ->expected(3);
+  command->add_option("--alternatives", options->alternatives, "runners-up to report")
+      ->check(CLI::Range(0, 100));
+  command
+      ->add_option("--discount", options->discount,
+                   "collect reward along the path with this discount in [0, 1] (default: "
+                   "reward at the destination only)")
+      ->check(CLI::Range(0.0, 1.0));
+  commands.push_back({command, [options] { return run_plan(*options); }});
+}
+
+}  // namespace tava::cli

@@ -1,0 +1,145 @@
+// `tava tether contacts --scenario S --path P.txt [--out F.json]`: where the tether wraps the
+// scenario's obstacles as the UAV flies a path from the reel, waypoint by waypoint
+// (cited-methods §2.3, Algorithm 4; docs/architecture.md "Where a contact lies").
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "cli_common.hpp"
+#include "path_check.hpp"
+#include "tava/core/error.hpp"
+#include "tava/tether/contact_planner.hpp"
+
+namespace tava::cli {
+namespace {
+
+struct TetherContactsOptions {
+  std::string scenario;
+  std::string path;
+  std::string out;
+  int max_contacts = ContactPlannerConfig{}.max_contacts;
+};
+
+nlohmann::json to_json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+const char* kind_name(ContactEvent::Kind kind) {
+  return kind == ContactEvent::Kind::kPush ? "push" : "pop";
+}
+
+// The planner's messages start "waypoint N:"; the file line of waypoint N is added to them.
+[[noreturn]] void rethrow_with_line(const InfeasibleError& error, const CheckedPath& path) {
+  const std::string message = error.what();
+  std::size_t index = 0;
+  int consumed = 0;
+  if (std::sscanf(message.c_str(), "waypoint %zu:%n", &index, &consumed) == 1 && consumed > 0 &&
+      index < path.lines.size()) {
+    throw InfeasibleError(fmt::format("{}:{}: {}", path.source, path.lines[index], message));
+  }
+  throw error;
+}
+
+int run_tether_contacts(const TetherContactsOptions& options) {
+  const LoadedMap loaded = load_map(options.scenario);
+  const CheckedPath path = load_checked_path(loaded, options.path);
+  const Vec3 reel = loaded.scenario.ugv.reel_position();
+
+  ContactPlannerConfig config;
+  config.max_contacts = options.max_contacts;
+  config.max_tether_length = loaded.scenario.uav.max_tether_length;
+  const auto start = std::chrono::steady_clock::now();
+  ContactPlan plan;
+  try {
+    plan = plan_contacts(loaded.map, reel, path.waypoints, config);
+  } catch (const InfeasibleError& error) {
+    rethrow_with_line(error, path);
+  }
+  const double plan_ms = milliseconds_since(start);
+
+  const auto name_of = [&](ObjectId id) { return loaded.map.object(id).name; };
+  nlohmann::json waypoints = nlohmann::json::array();
+  std::size_t longest_at = 0;
+  double longest = 0.0;
+  for (std::size_t index = 0; index < plan.waypoints.size(); ++index) {
+    const PlannedWaypoint& planned = plan.waypoints[index];
+    nlohmann::json contacts = nlohmann::json::array();
+    for (std::size_t n = 1; n < planned.stack.size(); ++n) {
+      contacts.push_back({{"point", to_json(planned.stack[n].point)},
+                          {"object", name_of(planned.stack[n].object)}});
+    }
+    const double total = planned.static_length + planned.effective_length;
+    if (total > longest) {
+      longest = total;
+      longest_at = index;
+    }
+    waypoints.push_back({{"index", index},
+                         {"line", path.lines[index]},
+                         {"position", to_json(planned.position)},
+                         {"contacts", contacts},
+                         {"static_length", planned.static_length},
+                         {"effective_length", planned.effective_length},
+                         {"total_length", total}});
+  }
+  nlohmann::json events = nlohmann::json::array();
+  std::size_t pushes = 0;
+  for (const ContactEvent& event : plan.events) {
+    pushes += event.kind == ContactEvent::Kind::kPush ? 1 : 0;
+    events.push_back({{"kind", kind_name(event.kind)},
+                      {"waypoint", event.waypoint},
+                      {"line", path.lines[event.waypoint]},
+                      {"point", to_json(event.point)},
+                      {"object", name_of(event.object)},
+                      {"depth", event.depth}});
+  }
+  const nlohmann::json result = {
+      {"scenario", loaded.scenario.name},
+      {"path_file", path.source},
+      {"reel", to_json(reel)},
+      {"uav_radius", loaded.scenario.uav.radius},
+      {"max_tether_length", config.max_tether_length},
+      {"contact_limit", config.max_contacts},
+      {"contact_offset", config.contact_offset},
+      {"waypoint_count", plan.waypoints.size()},
+      {"waypoints", waypoints},
+      {"events", events},
+      {"max_contacts", plan.max_contact_count},
+      {"longest_tether", {{"waypoint", longest_at}, {"length", longest}}},
+      {"timings_ms",
+       {{"load_scenario", loaded.load_ms},
+        {"build_map", loaded.build_ms},
+        {"read_path", path.read_ms},
+        {"check_path", path.check_ms},
+        {"plan_contacts", plan_ms}}}};
+  write_json(result, options.out);
+
+  spdlog::info("{}: {} waypoints; contacts: {} formed, {} relaxed, at most {} at once", path.source,
+               plan.waypoints.size(), pushes, plan.events.size() - pushes, plan.max_contact_count);
+  for (const ContactEvent& event : plan.events) {
+    spdlog::info(
+        "  waypoint {} (line {}): {} a contact on '{}' at ({:.3f}, {:.3f}, {:.3f}), {} now",
+        event.waypoint, path.lines[event.waypoint], kind_name(event.kind), name_of(event.object),
+        event.point.x(), event.point.y(), event.point.z(), event.depth);
+  }
+  spdlog::info("longest tether {:.2f} m of {:.2f} m at waypoint {}; planned in {:.2f} ms", longest,
+               config.max_tether_length, longest_at, plan_ms);
+  return 0;
+}
+
+}  // namespace
+
+void add_tether_contacts(CLI::App& tether_command, CommandList& commands) {
+  auto options = std::make_shared<TetherContactsOptions>();
+  CLI::App* command = tether_command.add_subcommand(
+      "contacts", "plan where the tether wraps obstacles along a waypoint path");
+  command->add_option("--scenario", options->scenario, "scenario file (YAML)")->required();
+  command->add_option("--path", options->path, "waypoint file, one 'x y z' per line")->required();
+  command->add_option("--out", options->out, "JSON result file (default: stdout)");
+  command
+      ->add_option("--max-contacts", options->max_contacts,
+                   "a path that needs more contacts at once is infeasible")
+      ->check(CLI::NonNegativeNumber);
+  commands.push_back({command, [options] { return run_tether_contacts(*options); }});
+}
+
+}  // namespace tava::cli

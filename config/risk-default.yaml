@@ -1,0 +1,73 @@
+# The default risk configuration: the seven risk elements of the tethered UAV and the functions
+# that map each element's quantity to the probability that it makes the UAV fail at a state.
+# The path risk is risk(P) = 1 - prod_i prod_k (1 - r_k) (cited-methods.md §3.1, Eq 3.7).
+#
+# The papers publish no constants, only the shapes (§3.3: proportional for action length, turn,
+# tether length and contacts; a fuzzy membership converted proportionally for distance and
+# visibility) and the magnitudes of their worked examples (§3.3, Table 3.1; §3.5, the staircase
+# per-state tables). Each constant below reproduces one of those magnitudes, as its comment
+# says; [I] marks our own choice where nothing is published.
+#
+# These values equal the defaults compiled into tava (RiskConfig in
+# include/tava/risk/risk_model.hpp); a test keeps the two in step. Format: docs/formats.md,
+# "Risk configuration". Angles are in degrees (keys ending in _deg), lengths in metres.
+
+elements:
+  # Locale: clearance, the distance from the UAV's surface to the closest obstacle (its centre's
+  # distance minus the flight tolerance, §3.2), metres.
+  obstacle_distance:
+    enabled: true
+    trapezoid:
+      fall: [0.0, 1.2]  # full risk at the inflated boundary, none beyond 3 voxels of 0.4 m [I]
+      peak: 0.04        # the largest distance risk in the staircase tables (§3.5) and §3.3
+      base: 0.01        # the smallest: every staircase state shows at least 0.01 (§3.5)
+
+  # Locale: visibility, the mean isovist length around the state (§3.2), metres.
+  visibility:
+    enabled: true
+    trapezoid:
+      fall: [1.0, 3.0]  # full risk in 1 m of free space, none in a 6 m stairwell's centre [I]
+      peak: 0.04        # the largest visibility risk in the staircase tables (§3.5)
+      base: 0.0         # the smallest: green state 7 shows 0 (§3.5)
+
+  # Action: action length |s_i - s_{i-1}|, metres.
+  action_length:
+    enabled: true
+    proportional:
+      probability: 0.04  # an orthogonal 0.4 m step in the staircase tables (§3.5); linear, so a
+      per: 0.4           # diagonal is sqrt(2) times riskier, as §3.2 asks
+      cap: 1.0           # no cap: steps are at most one voxel diagonal long
+
+  # Action: turn, the angle between consecutive actions a_{i-1} and a_i, degrees.
+  turn:
+    enabled: true
+    proportional:
+      probability: 0.02  # §3.3: 0.02 for a 45° and 0.04 for a 90° heading change; the staircase
+      per_deg: 45        # tables print 0.05 for turns of unpublished angle (112.5° here)
+      cap: 1.0           # no cap: a reversal (180°) gives 0.08
+
+  # Traverse: tether length, static + effective, metres.
+  tether_length:
+    enabled: true
+    proportional:
+      probability: 0.04  # the staircase tables rise from 0.01 at take-off to 0.04 at about 5 m
+      per: 5.0           # of tether, at the viewpoints (§3.5)
+      cap: 1.0           # no cap: the tether's own limit bounds the length
+
+  # Traverse: the number of tether contacts.
+  contact_count:
+    enabled: true
+    proportional:
+      probability: 0.03  # Table 3.1: 0.03 per state with one contact (§3.3)
+      per: 1
+      cap: 1.0           # no cap
+
+  # Traverse: motion singularity, the elevation above the active anchor, degrees; near 90° the
+  # azimuth is undefined (§3.2). Not published: the staircase flights used position control to
+  # avoid it (§3.5).
+  motion_singularity:
+    enabled: true
+    trapezoid:
+      rise_deg: [70, 85]  # no risk below 70°, full risk from 85° up [I]
+      peak: 0.1           # larger than any published element risk: a jump in azimuth can
+      base: 0.0           # crash the UAV [I]

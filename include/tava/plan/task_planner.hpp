@@ -1,0 +1,61 @@
+// From a task's quality map to a flyable plan: the min-risk field from the UAV's position,
+// the viewpoint of best utility, its path with the tether contacts, and the risk breakdown.
+// Every plan it returns passed validate_plan; when none can, it says why (InfeasibleError).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "tava/map/inflation.hpp"
+#include "tava/map/scalar_field.hpp"
+#include "tava/plan/risk_search.hpp"
+#include "tava/plan/viewpoint_selection.hpp"
+#include "tava/risk/risk_evaluator.hpp"
+#include "tava/tether/contact_planner.hpp"
+
+namespace tava {
+
+// The map and its fields, computed once per scenario.
+struct PlanningWorld {
+  const VoxelMap& map;            // the original map (tether contacts)
+  const InflatedMask& free;       // the map inflated by the UAV's radius (where it may fly)
+  const ScalarField& distance;    // distance field (clearance)
+  const ScalarField& visibility;  // visibility field (mean isovist length)
+  Vec3 reel = Vec3::Zero();
+  double uav_radius = 0.3;
+  double max_tether_length = 10.0;
+};
+
+struct TaskPlannerConfig {
+  RiskSearchConfig search;    // the min-risk search (tether rule, max risk)
+  SelectionConfig selection;  // utility, alternatives
+};
+
+struct TaskPlan {
+  ViewpointChoice best;                       // the chosen viewpoint and its min-risk path
+  std::vector<ViewpointChoice> alternatives;  // runners-up, best first
+  ContactPlan contacts;                       // the path's waypoints with their contact stacks
+  PathRisk breakdown;                         // per state, per element
+  std::vector<std::string> element_names;     // the breakdown's columns
+  std::size_t expanded_states = 0;
+  std::size_t reached_voxels = 0;
+  double field_ms = 0.0;  // the min-risk field
+  double selection_ms = 0.0;
+};
+
+// Plans from `start` to the best reachable candidate. Throws InfeasibleError with the reason
+// when the start is not free, no candidate is reachable, or no plan passes validate_plan.
+TaskPlan plan_task(const PlanningWorld& world, const RiskModel& model, const Vec3& start,
+                   const std::vector<ViewpointCandidate>& candidates, const ScalarField& reward,
+                   const TaskPlannerConfig& config = {});
+
+// The risk states of a planned path, for the evaluator: clearance and visibility from the
+// fields, the tether from each waypoint's contact stack.
+std::vector<RiskState> risk_states_of(const PlanningWorld& world, const ContactPlan& plan);
+
+// The safety rules of a plan (design §5): every waypoint inside the map and free for the UAV's
+// radius, every segment clear of the inflated obstacles, the tether within its length and in
+// contact only with objects that allow it. Throws InfeasibleError naming the first breach.
+void validate_plan(const PlanningWorld& world, const ContactPlan& plan);
+
+}  // namespace tava

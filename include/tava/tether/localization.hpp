@@ -1,0 +1,60 @@
+// Tether-based localization: straight-tether and catenary models (cited-methods §1).
+//
+// Sensors: the reel's encoder gives the tether's arc length; an angle sensor at the UAV gives
+// the tether's elevation and azimuth at the UAV end (tangent to the tether there). With a
+// sagging tether that tangent is steeper than the chord from the anchor to the UAV, so the
+// straight model places the UAV too high. The catenary model (half-catenary with its vertex
+// at the anchor) corrects the elevation from the sensed one alone and the chord from the
+// arc, both without tension: theta_r = atan((sec theta_s - 1) / asinh(tan theta_s)) and
+// L_chord = L_arc sqrt(asinh^2(tan theta_s) + (sec theta_s - 1)^2) / tan theta_s.
+// The azimuth is not corrected.
+#pragma once
+
+#include "tava/core/tether_coordinates.hpp"
+#include "tava/tether/contact_stack.hpp"
+
+namespace tava {
+
+enum class LocalizationModel {
+  kStraight,  // the tether is a straight line: chord = arc, chord angles = sensed angles
+  kCatenary,  // the free segment is a half-catenary with its vertex at the active anchor
+};
+
+// What the tether sensors report, all at the UAV end.
+struct TetherReading {
+  double arc_length = 0.0;  // tether paid out from the reel (encoder), metres
+  double elevation = 0.0;   // tangent elevation at the UAV, up from horizontal, radians
+  double azimuth = 0.0;     // tangent azimuth at the UAV, world frame, radians
+};
+
+// theta_r from theta_s. Odd in theta_s (a UAV below its anchor is mirrored), 0 at 0, and
+// continuous up to +-pi/2 where it returns +-pi/2; NaN outside [-pi/2, pi/2] or for NaN.
+double catenary_chord_elevation(double sensed_elevation);
+// L_chord / L_arc for a sensed elevation; 1 at 0 and at +-pi/2.
+double catenary_chord_ratio(double sensed_elevation);
+// The inverse of catenary_chord_elevation: the sensed elevation that a chord elevation
+// produces (Newton's method on the monotonic map).
+double catenary_sensed_elevation(double chord_elevation);
+
+// The chord (L, theta, phi) of the free segment from its arc length and sensed angles. A
+// sensed elevation beyond +-pi/2 (sensor noise at the zenith) is read as the same direction,
+// (+-pi - theta, phi + pi), as to_cartesian reads it; the result's angles are in range.
+TetherCoordinates chord_of_free_segment(const TetherCoordinates& sensed, LocalizationModel model);
+// The inverse: the arc length and sensed angles a chord produces (for commanding positions,
+// since the encoder measures arc length, cited-methods §1.4 Eq 5.18).
+TetherCoordinates sensed_of_free_segment(const TetherCoordinates& chord, LocalizationModel model);
+
+// How far the free length (arc length minus the static length) may fall below zero before a
+// reading counts as contradicting the stack, metres: about three encoder ticks (one tick is
+// 2.85 mm, cited-methods §8), so encoder noise with the UAV at its anchor does not hold it.
+inline constexpr double kFreeLengthTolerance = 0.01;
+
+// The UAV's position from a reading, in the world frame: the static length is subtracted from
+// the arc length, the remainder is the free segment, whose chord is laid off from the stack's
+// active anchor. A free length in [-tolerance, 0) counts as 0 (the UAV at its anchor). Returns
+// NaN coordinates when the reading is not finite or the free length is negative beyond
+// `tolerance` (the caller must hold position then).
+Vec3 localize(const ContactStack& stack, const TetherReading& reading, LocalizationModel model,
+              double tolerance = kFreeLengthTolerance);
+
+}  // namespace tava

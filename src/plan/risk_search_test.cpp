@@ -1,0 +1,211 @@
+#include "tava/plan/risk_search.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <random>
+
+#include "tava/core/error.hpp"
+#include "tava/core/random.hpp"
+
+namespace tava {
+namespace {
+
+// Costs like the paper's: random locale risk per voxel, action length proportional to the
+// move's length, turn proportional to the angle between moves, tether length and contacts.
+class TestCosts final : public StepCostModel {
+ public:
+  TestCosts(std::vector<double> locale_risk, double per_metre, double per_contact)
+      : locale_risk_(std::move(locale_risk)), per_metre_(per_metre), per_contact_(per_contact) {}
+  double locale_cost(std::size_t voxel) const override { return -std::log1p(-locale_risk_[voxel]); }
+  double action_cost(int previous_move, int move) const override {
+    const Vec3 now = move_offsets()[static_cast<std::size_t>(move)].cast<double>();
+    double risk = 0.04 * now.norm();
+    if (previous_move != kNoMove) {
+      const Vec3 before = move_offsets()[static_cast<std::size_t>(previous_move)].cast<double>();
+      const double angle =
+          std::acos(std::clamp(before.dot(now) / (before.norm() * now.norm()), -1.0, 1.0));
+      risk += 0.02 * angle / (std::numbers::pi / 4.0);
+    }
+    return -std::log1p(-risk);
+  }
+  double traverse_cost(const TetherState& tether) const override {
+    return -std::log1p(-std::min(
+        0.5, per_metre_ * tether.length + per_contact_ * static_cast<double>(tether.contacts)));
+  }
+
+ private:
+  std::vector<double> locale_risk_;
+  double per_metre_;
+  double per_contact_;
+};
+
+struct TinyWorld {
+  VoxelMap map;
+  InflatedMask free;
+};
+
+// A grid of `dims` at 1 m with `obstacles` random occupied voxels (which allow contact).
+TinyWorld random_world(const Index3& dims, int obstacles, Rng& rng) {
+  TinyWorld world;
+  world.map = VoxelMap(make_grid_geometry(Vec3::Zero(), dims.cast<double>(), 1.0));
+  const ObjectId pillar = world.map.add_object({"pillar", {90, 90, 90}, true});
+  std::uniform_int_distribution<std::size_t> pick(1, world.map.geometry().voxel_count() - 1);
+  for (int n = 0; n < obstacles; ++n) world.map.set(pick(rng), pillar);
+  world.free.geometry = world.map.geometry();
+  world.free.blocked = world.map.occupancy();
+  return world;
+}
+
+// Minimum cost over every simple path from the start voxel (index 0) to each voxel, by
+// depth-first enumeration with path_cost as the oracle for each path.
+std::vector<double> exhaustive_min_costs(const TinyWorld& world, const Vec3& reel,
+                                         const StepCostModel& costs,
+                                         const RiskSearchConfig& config) {
+  const GridGeometry& geometry = world.map.geometry();
+  std::vector<double> best(geometry.voxel_count(), std::numeric_limits<double>::infinity());
+  std::vector<Index3> path = {Index3::Zero()};
+  std::vector<std::uint8_t> on_path(geometry.voxel_count(), 0);
+  on_path[0] = 1;
+  std::function<void()> extend = [&] {
+    const std::size_t last = geometry.index(path.back());
+    best[last] = std::min(best[last], path_cost(world.map, reel, path, costs, config));
+    for (const Index3& offset : move_offsets()) {
+      const Index3 next = path.back() + offset;
+      if (!geometry.contains(next)) continue;
+      const std::size_t index = geometry.index(next);
+      if (on_path[index] != 0 || world.free.blocked[index] != 0) continue;
+      // The search's corner rule: every voxel of the move's box must be free.
+      bool clear = true;
+      for (int mask = 1; mask < 8; ++mask) {
+        Index3 partial = Index3::Zero();
+        bool subset = true;
+        for (int axis = 0; axis < 3; ++axis) {
+          if ((mask >> axis) & 1) {
+            subset = subset && offset[axis] != 0;
+            partial[axis] = offset[axis];
+          }
+        }
+        if (subset) clear = clear && world.free.blocked[geometry.index(path.back() + partial)] == 0;
+      }
+      if (!clear) continue;
+      on_path[index] = 1;
+      path.push_back(next);
+      extend();
+      path.pop_back();
+      on_path[index] = 0;
+    }
+  };
+  extend();
+  return best;
+}
+
+std::vector<double> random_locale(std::size_t count, Rng& rng) {
+  std::uniform_real_distribution<double> risk(0.0, 0.05);
+  std::vector<double> values(count);
+  for (double& value : values) value = risk(rng);
+  return values;
+}
+
+TEST(RiskSearch, ExactForLocaleAndActionElementsOnRandomGrids) {
+  auto rng = make_rng(11);
+  RiskSearchConfig config;
+  config.traverse_aware = false;
+  for (int trial = 0; trial < 12; ++trial) {
+    const Index3 dims = trial % 2 == 0 ? Index3(4, 3, 1) : Index3(2, 2, 2);
+    TinyWorld world = random_world(dims, trial % 2 == 0 ? 2 : 1, rng);
+    world.map.set(std::size_t{0}, kFreeSpace);
+    world.free.blocked[0] = 0;
+    const TestCosts costs(random_locale(world.map.geometry().voxel_count(), rng), 0.0, 0.0);
+    const Vec3 start = world.map.geometry().center(Index3::Zero());
+    const RiskField field = compute_risk_field(world.map, world.free, start, start, costs, config);
+    const std::vector<double> exhaustive = exhaustive_min_costs(world, start, costs, config);
+    for (std::size_t index = 0; index < exhaustive.size(); ++index) {
+      const Index3 voxel = world.map.geometry().voxel_of_index(index);
+      const std::optional<double> risk = field.risk_at(voxel);
+      if (std::isinf(exhaustive[index])) {
+        EXPECT_FALSE(risk.has_value()) << "trial " << trial << " voxel " << index;
+        continue;
+      }
+      ASSERT_TRUE(risk.has_value()) << "trial " << trial << " voxel " << index;
+      EXPECT_NEAR(*risk, -std::expm1(-exhaustive[index]), 1e-12)
+          << "trial " << trial << " voxel " << index;
+    }
+  }
+}
+
+TEST(RiskSearch, PathToReproducesTheFieldsRisk) {
+  auto rng = make_rng(5);
+  TinyWorld world = random_world(Index3(6, 5, 3), 8, rng);
+  world.map.set(std::size_t{0}, kFreeSpace);
+  world.free.blocked[0] = 0;
+  const TestCosts costs(random_locale(world.map.geometry().voxel_count(), rng), 0.01, 0.03);
+  const Vec3 start = world.map.geometry().center(Index3::Zero());
+  const RiskField field = compute_risk_field(world.map, world.free, start, start, costs);
+  std::size_t checked = 0;
+  for (std::size_t index = 0; index < world.map.geometry().voxel_count(); ++index) {
+    const Index3 voxel = world.map.geometry().voxel_of_index(index);
+    const std::vector<FieldState> path = field.path_to(voxel);
+    if (path.empty()) continue;
+    std::vector<Index3> voxels;
+    for (const FieldState& state : path) voxels.push_back(state.voxel);
+    EXPECT_EQ(voxels.front(), Index3::Zero());
+    EXPECT_EQ(voxels.back(), voxel);
+    EXPECT_NEAR(-std::expm1(-path_cost(world.map, start, voxels, costs)), *field.risk_at(voxel),
+                1e-12);
+    EXPECT_NEAR(path.back().risk, *field.risk_at(voxel), 1e-12);
+    for (std::size_t n = 1; n < path.size(); ++n) EXPECT_GE(path[n].risk, path[n - 1].risk);
+    ++checked;
+  }
+  EXPECT_GT(checked, 50U);
+}
+
+// The traverse-dependent elements make the search approximate (cited-methods §3.4); on small
+// grids it must never beat the exhaustive optimum, and it lands close to it.
+TEST(RiskSearch, TraverseAwareSearchAgainstExhaustiveSearch) {
+  auto rng = make_rng(23);
+  double worst_gap = 0.0;
+  int compared = 0;
+  int optimal = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    TinyWorld world = random_world(Index3(4, 3, 1), 2, rng);
+    world.map.set(std::size_t{0}, kFreeSpace);
+    world.free.blocked[0] = 0;
+    const TestCosts costs(random_locale(world.map.geometry().voxel_count(), rng), 0.01, 0.03);
+    const Vec3 start = world.map.geometry().center(Index3::Zero());
+    const RiskField field = compute_risk_field(world.map, world.free, start, start, costs);
+    const std::vector<double> exhaustive = exhaustive_min_costs(world, start, costs, {});
+    for (std::size_t index = 0; index < exhaustive.size(); ++index) {
+      const std::optional<double> risk = field.risk_at(world.map.geometry().voxel_of_index(index));
+      if (!risk || std::isinf(exhaustive[index])) continue;
+      const double best = -std::expm1(-exhaustive[index]);
+      EXPECT_GE(*risk, best - 1e-12);
+      worst_gap = std::max(worst_gap, *risk - best);
+      optimal += *risk - best < 1e-12 ? 1 : 0;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 50);
+  RecordProperty("compared", compared);
+  RecordProperty("optimal", optimal);
+  RecordProperty("worst_gap", std::to_string(worst_gap));
+  std::printf("traverse-aware search: %d of %d voxels optimal, worst risk gap %.4f\n", optimal,
+              compared, worst_gap);
+  EXPECT_LT(worst_gap, 0.05);
+}
+
+TEST(RiskSearch, StartInAnObstacleIsInfeasible) {
+  auto rng = make_rng(1);
+  TinyWorld world = random_world(Index3(3, 3, 1), 0, rng);
+  world.free.blocked[0] = 1;
+  const TestCosts costs(std::vector<double>(9, 0.01), 0.0, 0.0);
+  const Vec3 start = world.map.geometry().center(Index3::Zero());
+  EXPECT_THROW(compute_risk_field(world.map, world.free, start, start, costs), InfeasibleError);
+  EXPECT_THROW(compute_risk_field(world.map, world.free, start, Vec3(-5, 0, 0), costs),
+               InfeasibleError);
+}
+
+}  // namespace
+}  // namespace tava

@@ -1,0 +1,120 @@
+#include "tava/plan/task_planner.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "tava/core/error.hpp"
+#include "tava/map/ray_cast.hpp"
+#include "tava/plan/risk_costs.hpp"
+
+namespace tava {
+
+namespace {
+
+double milliseconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+std::vector<Vec3> positions_of(const std::vector<FieldState>& path) {
+  std::vector<Vec3> positions;
+  positions.reserve(path.size());
+  for (const FieldState& state : path) positions.push_back(state.position);
+  return positions;
+}
+
+}  // namespace
+
+std::vector<RiskState> risk_states_of(const PlanningWorld& world, const ContactPlan& plan) {
+  std::vector<RiskState> states;
+  states.reserve(plan.waypoints.size());
+  for (const PlannedWaypoint& waypoint : plan.waypoints) {
+    const std::optional<Index3> voxel = world.distance.geometry.voxel_containing(waypoint.position);
+    if (!voxel) throw InfeasibleError("a waypoint lies outside the map");
+    RiskState state = locale_risk_state(world.distance, world.visibility, world.uav_radius, *voxel);
+    state.position = waypoint.position;
+    state.tether_length = waypoint.static_length + waypoint.effective_length;
+    state.contact_count = static_cast<int>(waypoint.contact_count());
+    state.anchor_elevation = to_tether(waypoint.position - waypoint.active().point).elevation;
+    states.push_back(state);
+  }
+  return states;
+}
+
+void validate_plan(const PlanningWorld& world, const ContactPlan& plan) {
+  const GridGeometry& geometry = world.free.geometry;
+  VoxelMap inflated(geometry);
+  const ObjectId blocked = inflated.add_object({"inflated obstacle", {0, 0, 0}, false});
+  for (std::size_t index = 0; index < world.free.blocked.size(); ++index) {
+    if (world.free.blocked[index] != 0) inflated.set(index, blocked);
+  }
+  for (std::size_t n = 0; n < plan.waypoints.size(); ++n) {
+    const PlannedWaypoint& waypoint = plan.waypoints[n];
+    const std::optional<Index3> voxel = geometry.voxel_containing(waypoint.position);
+    if (!voxel) throw InfeasibleError(fmt::format("waypoint {} lies outside the map", n));
+    if (world.free.blocked[geometry.index(*voxel)] != 0) {
+      throw InfeasibleError(fmt::format(
+          "waypoint {} lies within the UAV's radius ({} m) of an obstacle", n, world.uav_radius));
+    }
+    if (n > 0 && !line_of_sight(inflated, plan.waypoints[n - 1].position, waypoint.position)) {
+      throw InfeasibleError(
+          fmt::format("the segment to waypoint {} crosses the inflated obstacles", n));
+    }
+    const double length = waypoint.static_length + waypoint.effective_length;
+    if (length > world.max_tether_length + 1e-9) {
+      throw InfeasibleError(
+          fmt::format("waypoint {} needs {:.2f} m of tether; the reel holds "
+                      "{:.2f} m",
+                      n, length, world.max_tether_length));
+    }
+    for (const ContactPoint& contact : waypoint.stack) {
+      if (contact.object != kFreeSpace &&
+          !world.map.object(contact.object).tether_contact_allowed) {
+        throw InfeasibleError(
+            fmt::format("waypoint {}: the tether touches '{}', which does not "
+                        "allow tether contact",
+                        n, world.map.object(contact.object).name));
+      }
+    }
+  }
+}
+
+TaskPlan plan_task(const PlanningWorld& world, const RiskModel& model, const Vec3& start,
+                   const std::vector<ViewpointCandidate>& candidates, const ScalarField& reward,
+                   const TaskPlannerConfig& config) {
+  RiskSearchConfig search = config.search;
+  search.contacts.max_tether_length =
+      std::min(search.contacts.max_tether_length, world.max_tether_length);
+  const RiskStepCosts costs(model, world.distance, world.visibility, world.uav_radius);
+  auto clock = std::chrono::steady_clock::now();
+  const RiskField field =
+      compute_risk_field(world.map, world.free, world.reel, start, costs, search);
+  TaskPlan plan;
+  plan.field_ms = milliseconds_since(clock);
+  plan.expanded_states = field.expanded_count();
+  plan.reached_voxels = field.reached_voxel_count();
+
+  clock = std::chrono::steady_clock::now();
+  std::vector<ViewpointChoice> choices =
+      select_viewpoints(field, candidates, reward, config.selection);
+  plan.selection_ms = milliseconds_since(clock);
+  if (choices.empty()) {
+    throw InfeasibleError(fmt::format(
+        "none of the {} viewpoint candidates is reachable from ({:.2f}, {:.2f}, {:.2f}) within "
+        "the tether's {:.1f} m and the risk limit {}",
+        candidates.size(), start.x(), start.y(), start.z(), world.max_tether_length,
+        search.max_risk));
+  }
+  plan.best = std::move(choices.front());
+  plan.alternatives.assign(std::make_move_iterator(choices.begin() + 1),
+                           std::make_move_iterator(choices.end()));
+  plan.contacts =
+      plan_contacts(world.map, world.reel, positions_of(plan.best.path), search.contacts);
+  validate_plan(world, plan.contacts);
+  plan.breakdown = evaluate_path_risk(model, risk_states_of(world, plan.contacts));
+  plan.element_names = model.element_names();
+  return plan;
+}
+
+}  // namespace tava

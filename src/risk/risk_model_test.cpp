@@ -1,0 +1,184 @@
+#include "tava/risk/risk_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "tava/core/random.hpp"
+#include "tava/risk/risk_evaluator.hpp"
+
+namespace tava {
+namespace {
+
+// A traverse element that reads the whole prefix: 0.01 per state already flown.
+class PathLengthElement final : public RiskElement {
+ public:
+  PathLengthElement()
+      : RiskElement("states_flown", RiskCategory::kTraverse,
+                    ProportionalMapping{.gain = 0.01, .cap = 1.0}) {}
+  std::size_t history() const override { return kWholePrefix; }
+  double quantity(std::span<const RiskState> prefix) const override {
+    return static_cast<double>(prefix.size() - 1);
+  }
+};
+
+std::vector<RiskState> random_path(Rng& rng, int length) {
+  std::uniform_int_distribution<int> step(-1, 1);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<RiskState> path(1);
+  for (int i = 1; i < length; ++i) {
+    RiskState state;
+    state.position = path.back().position + 0.4 * Vec3(step(rng), step(rng), step(rng));
+    state.clearance = 1.5 * unit(rng);
+    state.visibility = 4.0 * unit(rng);
+    state.tether_length = 8.0 * unit(rng);
+    state.contact_count = step(rng) + 1;
+    state.anchor_elevation = 1.57 * unit(rng);
+    path.push_back(state);
+  }
+  return path;
+}
+
+TEST(RiskModel, DefaultHasTheSevenElementsInOrder) {
+  const RiskModel model;
+  EXPECT_EQ(model.element_names(),
+            (std::vector<std::string>{"obstacle_distance", "visibility", "action_length", "turn",
+                                      "tether_length", "contact_count", "motion_singularity"}));
+  EXPECT_EQ(model.elements_in(RiskCategory::kLocale), (std::vector<std::size_t>{0, 1}));
+  EXPECT_EQ(model.elements_in(RiskCategory::kAction), (std::vector<std::size_t>{2, 3}));
+  EXPECT_EQ(model.elements_in(RiskCategory::kTraverse), (std::vector<std::size_t>{4, 5, 6}));
+  EXPECT_EQ(model.history(RiskCategory::kLocale), 1U);
+  EXPECT_EQ(model.history(RiskCategory::kAction), 3U);
+  EXPECT_EQ(model.history(RiskCategory::kTraverse), 1U);
+  EXPECT_EQ(model.element(3).name(), "turn");
+  EXPECT_THROW(model.element(7), std::out_of_range);
+}
+
+TEST(RiskModel, DisabledElementsAreLeftOut) {
+  RiskConfig config;
+  config.motion_singularity.enabled = false;  // the paper's six (§3.5)
+  config.visibility.enabled = false;
+  const RiskModel model(config);
+  EXPECT_EQ(model.element_names(),
+            (std::vector<std::string>{"obstacle_distance", "action_length", "turn", "tether_length",
+                                      "contact_count"}));
+  EXPECT_EQ(model.elements_in(RiskCategory::kLocale), (std::vector<std::size_t>{0}));
+  EXPECT_EQ(model.elements_in(RiskCategory::kTraverse), (std::vector<std::size_t>{3, 4}));
+  RiskConfig none;
+  for (std::size_t i = 0; i < kRiskElementKindCount; ++i) {
+    none.element(static_cast<RiskElementKind>(i)).enabled = false;
+  }
+  const RiskModel empty(none);
+  EXPECT_EQ(empty.element_count(), 0U);
+  EXPECT_EQ(empty.history(RiskCategory::kAction), 0U);
+  EXPECT_EQ(evaluate_path_risk(empty, std::vector<RiskState>(3)).risk, 0.0);
+}
+
+TEST(RiskModel, ConfigEntriesAreTheNamedFields) {
+  RiskConfig config;
+  EXPECT_EQ(&config.element(RiskElementKind::kObstacleDistance), &config.obstacle_distance);
+  EXPECT_EQ(&config.element(RiskElementKind::kTurn), &config.turn);
+  EXPECT_EQ(&config.element(RiskElementKind::kMotionSingularity), &config.motion_singularity);
+  const RiskConfig& constant = config;
+  EXPECT_EQ(&constant.element(RiskElementKind::kContactCount), &config.contact_count);
+}
+
+TEST(RiskModel, CategorySumsAddUpToTheStateRisk) {
+  // What a planner caches (locale and action sums) plus what it recomputes (traverse) is the
+  // evaluator's state risk.
+  Rng rng = make_rng(3);
+  const RiskModel model;
+  const std::vector<RiskState> path = random_path(rng, 40);
+  const PathRisk risk = evaluate_path_risk(model, path);
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const std::span<const RiskState> prefix(path.data(), i + 1);
+    const double sum = model.log_survival(prefix, RiskCategory::kLocale) +
+                       model.log_survival(prefix, RiskCategory::kAction) +
+                       model.log_survival(prefix, RiskCategory::kTraverse);
+    EXPECT_NEAR(sum, risk.states[i].log_survival, 1e-15);
+    EXPECT_NEAR(-std::expm1(sum), risk.states[i].state_risk, 1e-15);
+  }
+}
+
+TEST(RiskModel, CustomElementsAndWholePrefixHistory) {
+  std::vector<std::unique_ptr<RiskElement>> elements;
+  elements.push_back(std::make_unique<PathLengthElement>());
+  elements.push_back(
+      make_risk_element(RiskElementKind::kContactCount, ProportionalMapping::through(0.03, 1.0)));
+  const RiskModel model(std::move(elements));
+  EXPECT_EQ(model.element_names(), (std::vector<std::string>{"states_flown", "contact_count"}));
+  EXPECT_EQ(model.history(RiskCategory::kTraverse), kWholePrefix);
+  std::vector<RiskState> path(4);
+  path[3].contact_count = 1;
+  const PathRisk risk = evaluate_path_risk(model, path);
+  EXPECT_EQ(risk.states[0].element_risk, (std::vector<double>{0.0, 0.0}));
+  EXPECT_NEAR(risk.states[2].element_risk[0], 0.02, 1e-15);
+  EXPECT_NEAR(risk.states[3].element_risk[0], 0.03, 1e-15);
+  EXPECT_NEAR(risk.states[3].element_risk[1], 0.03, 1e-15);
+  EXPECT_NEAR(risk.risk, 1.0 - 0.99 * 0.98 * 0.97 * 0.97, 1e-15);
+
+  std::vector<std::unique_ptr<RiskElement>> with_null;
+  with_null.push_back(nullptr);
+  EXPECT_THROW(RiskModel{std::move(with_null)}, std::invalid_argument);
+}
+
+TEST(EvaluatePathRisk, SyntheticStaircaseLikePath) {
+  // Five states on the 0.4 m grid: take-off, two steps along x, a 90° turn up, a diagonal.
+  RiskConfig config;
+  config.motion_singularity.enabled = false;
+  const RiskModel model(config);
+  std::vector<RiskState> path(5);
+  const std::vector<Vec3> voxels = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 0, 1}, {3, 1, 1}};
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    path[i].position = 0.4 * voxels[i];
+    path[i].clearance = 1.2;   // distance risk 0.01 (the floor)
+    path[i].visibility = 3.0;  // visibility risk 0
+    path[i].tether_length = 1.25 + 0.4 * static_cast<double>(i);
+    path[i].contact_count = i == 4 ? 1 : 0;
+  }
+  const PathRisk risk = evaluate_path_risk(model, path);
+  ASSERT_EQ(risk.states.size(), 5U);
+  const std::vector<std::vector<double>> expected = {
+      {0.01, 0.0, 0.0, 0.0, 0.01, 0.0},
+      {0.01, 0.0, 0.04, 0.0, 0.0132, 0.0},
+      {0.01, 0.0, 0.04, 0.0, 0.0164, 0.0},
+      {0.01, 0.0, 0.04, 0.04, 0.0196, 0.0},  // 90° turn up
+      // (1, 1, 0) after (0, 0, 1): a 90° turn, and a face diagonal (√2 × 0.04).
+      {0.01, 0.0, 0.04 * std::sqrt(2.0), 0.04, 0.0228, 0.03}};
+  double survival = 1.0;
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    ASSERT_EQ(risk.states[i].element_risk.size(), expected[i].size());
+    double state_survival = 1.0;
+    for (std::size_t k = 0; k < expected[i].size(); ++k) {
+      EXPECT_NEAR(risk.states[i].element_risk[k], expected[i][k], 1e-12)
+          << "state " << i << ", " << model.element(k).name();
+      state_survival *= 1.0 - expected[i][k];
+    }
+    EXPECT_NEAR(risk.states[i].state_risk, 1.0 - state_survival, 1e-12);
+    survival *= state_survival;
+  }
+  EXPECT_NEAR(risk.risk, 1.0 - survival, 1e-12);
+  EXPECT_NEAR(risk.log_survival, std::log(survival), 1e-12);
+  EXPECT_EQ(evaluate_path_risk(model, std::vector<RiskState>{}).risk, 0.0);
+}
+
+TEST(EvaluatePathRisk, RiskNeverFallsAsThePathGrows) {
+  Rng rng = make_rng(17);
+  const RiskModel model;
+  const std::vector<RiskState> path = random_path(rng, 50);
+  double last = 0.0;
+  for (std::size_t n = 0; n <= path.size(); ++n) {
+    const double risk = evaluate_path_risk(model, std::span(path.data(), n)).risk;
+    EXPECT_GE(risk, last);
+    EXPECT_LE(risk, 1.0);
+    last = risk;
+  }
+}
+
+}  // namespace
+}  // namespace tava

@@ -1,0 +1,268 @@
+#include "tava/tether/contact_planner.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "tava/core/error.hpp"
+#include "tava/map/ray_cast.hpp"
+#include "tether/triangle_voxels.hpp"
+
+namespace tava {
+namespace {
+
+// Between two line-of-sight samples of a sweep the far end moves at most this many voxels, so
+// every point of the tether moves less than that: a sweep finds the first obstacle the tether
+// meets unless that obstacle is thinner than this at the tether.
+constexpr double kSweepStepVoxels = 0.25;
+
+// Whether a point lies in a free voxel (outside the grid is free).
+bool in_free_voxel(const VoxelMap& map, const Vec3& point) {
+  const std::optional<Index3> voxel = map.geometry().voxel_containing(point);
+  return !voxel || !map.occupied(*voxel);
+}
+
+std::string describe(const Vec3& p) {
+  return fmt::format("({:.3f}, {:.3f}, {:.3f})", p.x(), p.y(), p.z());
+}
+
+// The contact for a tether grazing the cube [box_min, box_max]: the cube's point nearest the
+// last free tether, moved `offset` out of every face that the tether passed outside of, so it
+// lies in the free voxel the tether passed through. When that point is not free or the anchor
+// does not see it (a concave corner of several voxels), the tether's own point nearest the
+// cube is used instead: it is free because that tether was.
+Vec3 place_contact(const VoxelMap& map, const Vec3& anchor,
+                   const detail::SegmentBoxNearest& nearest, const Vec3& box_min,
+                   const Vec3& box_max, double offset) {
+  Vec3 contact = nearest.box_point;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (nearest.segment_point[axis] < box_min[axis]) {
+      contact[axis] = box_min[axis] - offset;
+    } else if (nearest.segment_point[axis] > box_max[axis]) {
+      contact[axis] = box_max[axis] + offset;
+    }
+  }
+  if (in_free_voxel(map, contact) && line_of_sight(map, anchor, contact)) return contact;
+  return nearest.segment_point;
+}
+
+void check_config(const ContactPlannerConfig& config, double resolution) {
+  if (!(config.graze_tolerance > 0.0)) {
+    throw std::invalid_argument("plan_contacts: graze_tolerance must be positive");
+  }
+  if (!(config.contact_offset >= 0.0 && config.contact_offset < 0.5 * resolution)) {
+    throw std::invalid_argument(
+        "plan_contacts: contact_offset must be at least 0 and less than half a voxel");
+  }
+  if (config.max_contacts < 0) {
+    throw std::invalid_argument("plan_contacts: max_contacts must not be negative");
+  }
+  if (std::isnan(config.max_tether_length) || std::isnan(config.relax_margin)) {
+    throw std::invalid_argument(
+        "plan_contacts: max_tether_length and relax_margin must be numbers");
+  }
+}
+
+const std::string& object_name(const VoxelMap& map, ObjectId id) {
+  static const std::string kUnnamed = "an unnamed obstacle";
+  return id >= 1 && id <= map.object_count() ? map.object(id).name : kUnnamed;
+}
+
+// Planning state along the path: the stack, and what the plan records.
+class Planner {
+ public:
+  Planner(const VoxelMap& map, const Vec3& reel, const ContactPlannerConfig& config)
+      : map_(map), config_(config), stack_(reel) {}
+
+  void visit(std::size_t index, const Vec3& previous, const Vec3& waypoint) {
+    relax(index, waypoint);
+    wrap(index, previous, waypoint);
+    record(index, waypoint);
+  }
+
+  ContactPlan take_plan() { return std::move(plan_); }
+
+ private:
+  // Pops the active contact while the anchor below it sees the waypoint and no obstacle lies
+  // in the triangle the tether sweeps as it straightens.
+  void relax(std::size_t index, const Vec3& waypoint) {
+    while (const ContactPoint* last = stack_.previous()) {
+      const ContactPoint& active = stack_.active();
+      if (!line_of_sight(map_, last->point, waypoint) ||
+          obstacle_in_triangle(map_, last->point, active.point, waypoint, config_.relax_margin)) {
+        return;
+      }
+      const ContactEvent event{ContactEvent::Kind::kPop, index, active.point, active.object,
+                               stack_.contact_count() - 1};
+      stack_.pop();
+      plan_.events.push_back(event);
+    }
+  }
+
+  // Pushes contacts while the active anchor does not see the waypoint: the tether wraps an
+  // obstacle as the UAV flies from `previous` to the waypoint, perhaps more than once.
+  void wrap(std::size_t index, const Vec3& previous, const Vec3& waypoint) {
+    Vec3 clear_end = previous;
+    while (!line_of_sight(map_, stack_.active().point, waypoint)) {
+      if (stack_.contact_count() >= static_cast<std::size_t>(config_.max_contacts)) {
+        throw InfeasibleError(
+            fmt::format("waypoint {}: the tether would need more than {} contacts", index,
+                        config_.max_contacts));
+      }
+      if (!line_of_sight(map_, stack_.active().point, clear_end)) {
+        // Only after a wrap whose contact does not see where it formed: a corner of the map
+        // too tight for the tether to be placed in.
+        throw InfeasibleError(fmt::format(
+            "waypoint {}: the tether cannot be placed around {} near {}", index,
+            object_name(map_, stack_.active().object), describe(stack_.active().point)));
+      }
+      const GrazingContact contact =
+          find_grazing_contact(map_, stack_.active().point, clear_end, waypoint,
+                               config_.graze_tolerance, config_.contact_offset);
+      if (contact.object == kFreeSpace || contact.object > map_.object_count() ||
+          !map_.object(contact.object).tether_contact_allowed) {
+        throw InfeasibleError(fmt::format(
+            "waypoint {}: the tether would wrap '{}' at {}, which does not allow tether contact",
+            index, object_name(map_, contact.object), describe(contact.point)));
+      }
+      stack_.push(contact.point, contact.object);
+      plan_.events.push_back({ContactEvent::Kind::kPush, index, contact.point, contact.object,
+                              stack_.contact_count()});
+      plan_.max_contact_count = std::max(plan_.max_contact_count, stack_.contact_count());
+      clear_end = contact.clear_configuration;
+    }
+  }
+
+  void record(std::size_t index, const Vec3& waypoint) {
+    PlannedWaypoint planned;
+    planned.position = waypoint;
+    planned.stack = stack_.entries();
+    planned.static_length = stack_.static_length();
+    planned.effective_length = (waypoint - stack_.active().point).norm();
+    const double total = planned.static_length + planned.effective_length;
+    if (total > config_.max_tether_length) {
+      throw InfeasibleError(fmt::format(
+          "waypoint {}: the tether would need {:.2f} m ({:.2f} m to the active anchor and "
+          "{:.2f} m from it to the UAV), the reel holds {:.2f} m",
+          index, total, planned.static_length, planned.effective_length,
+          config_.max_tether_length));
+    }
+    plan_.waypoints.push_back(std::move(planned));
+  }
+
+  const VoxelMap& map_;
+  const ContactPlannerConfig& config_;
+  ContactStack stack_;
+  ContactPlan plan_;
+};
+
+}  // namespace
+
+bool obstacle_in_triangle(const VoxelMap& map, const Vec3& a, const Vec3& b, const Vec3& c,
+                          double margin) {
+  if (!a.allFinite() || !b.allFinite() || !c.allFinite() || std::isnan(margin)) {
+    throw std::invalid_argument("obstacle_in_triangle: corners and margin must be finite");
+  }
+  const ObjectId* voxels = map.voxels().data();
+  return detail::find_voxel_overlapping_triangle(
+      map.geometry(), a, b, c, margin,
+      [voxels](std::size_t index) { return voxels[index] != kFreeSpace; },
+      [](const Index3&) { return true; });
+}
+
+GrazingContact find_grazing_contact(const VoxelMap& map, const Vec3& anchor, const Vec3& clear_end,
+                                    const Vec3& blocked_end, double tolerance, double offset) {
+  if (!anchor.allFinite() || !clear_end.allFinite() || !blocked_end.allFinite()) {
+    throw std::invalid_argument("find_grazing_contact: the points must be finite");
+  }
+  const double resolution = map.geometry().resolution;
+  if (!(tolerance > 0.0) || !(offset >= 0.0 && offset < 0.5 * resolution)) {
+    throw std::invalid_argument(
+        "find_grazing_contact: tolerance must be positive, offset in [0, half a voxel)");
+  }
+  if (!line_of_sight(map, anchor, clear_end)) {
+    throw std::invalid_argument("find_grazing_contact: the anchor does not see clear_end");
+  }
+  if (line_of_sight(map, anchor, blocked_end)) {
+    throw std::invalid_argument("find_grazing_contact: the anchor sees blocked_end");
+  }
+  const Vec3 motion = blocked_end - clear_end;
+  const double length = motion.norm();
+  const auto far_end = [&](double t) { return Vec3(clear_end + t * motion); };
+
+  // Sweep for the first blocked sample, then bisect between it and the free one before it.
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(length / (kSweepStepVoxels * resolution))));
+  double free_t = 0.0;
+  double blocked_t = 1.0;
+  for (int step = 1; step < steps; ++step) {
+    const double t = static_cast<double>(step) / steps;
+    if (!line_of_sight(map, anchor, far_end(t))) {
+      blocked_t = t;
+      break;
+    }
+    free_t = t;
+  }
+  while ((blocked_t - free_t) * length > tolerance) {
+    const double middle = 0.5 * (free_t + blocked_t);
+    if (line_of_sight(map, anchor, far_end(middle))) {
+      free_t = middle;
+    } else {
+      blocked_t = middle;
+    }
+  }
+  const Vec3 clear_configuration = far_end(free_t);
+  const LineOfSight blocked = line_of_sight(map, anchor, far_end(blocked_t));
+
+  // The voxel the tether first enters is the one it grazes; the contact is that cube's point
+  // nearest the last free tether (docs/architecture.md, "Where a contact lies").
+  const GridGeometry& grid = map.geometry();
+  const Vec3 box_min = grid.origin + blocked.blocker.voxel.cast<double>() * resolution;
+  const Vec3 box_max = box_min + Vec3::Constant(resolution);
+  const detail::SegmentBoxNearest nearest =
+      detail::nearest_segment_box(anchor, clear_configuration, box_min, box_max);
+  return {place_contact(map, anchor, nearest, box_min, box_max, offset), blocked.blocker.object,
+          clear_configuration};
+}
+
+ContactPlan plan_contacts(const VoxelMap& map, const Vec3& reel, const std::vector<Vec3>& path,
+                          const ContactPlannerConfig& config) {
+  check_config(config, map.geometry().resolution);
+  if (path.empty()) {
+    throw std::invalid_argument("plan_contacts: the path has no waypoints");
+  }
+  if (!reel.allFinite()) {
+    throw std::invalid_argument("plan_contacts: the reel must be finite");
+  }
+  if (!in_free_voxel(map, reel)) {
+    throw std::invalid_argument("plan_contacts: the reel lies in an occupied voxel");
+  }
+  for (std::size_t index = 0; index < path.size(); ++index) {
+    if (!path[index].allFinite()) {
+      throw std::invalid_argument(fmt::format("plan_contacts: waypoint {} is not finite", index));
+    }
+    if (!in_free_voxel(map, path[index])) {
+      throw std::invalid_argument(
+          fmt::format("plan_contacts: waypoint {} lies in an occupied voxel", index));
+    }
+  }
+  if (const LineOfSight takeoff = line_of_sight(map, reel, path.front()); !takeoff) {
+    throw std::invalid_argument(fmt::format(
+        "plan_contacts: the reel does not see waypoint 0 (the UAV takes off from the reel "
+        "straight to it, through '{}')",
+        object_name(map, takeoff.blocker.object)));
+  }
+  Planner planner(map, reel, config);
+  Vec3 previous = reel;  // the UAV takes off from the reel, which sees waypoint 0
+  for (std::size_t index = 0; index < path.size(); ++index) {
+    planner.visit(index, previous, path[index]);
+    previous = path[index];
+  }
+  return planner.take_plan();
+}
+
+}  // namespace tava

@@ -1,0 +1,442 @@
+#include "tava/tether/path_follower.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "tava/core/angles.hpp"
+#include "tava/core/random.hpp"
+
+namespace tava {
+namespace {
+
+constexpr double kHalfPi = std::numbers::pi / 2.0;
+constexpr double kTick = 0.05;  // 20 Hz, the simulator's telemetry period
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::vector<PlannedWaypoint> plan(const ContactStack& stack, const std::vector<Vec3>& positions) {
+  std::vector<PlannedWaypoint> path;
+  for (const Vec3& position : positions) {
+    PlannedWaypoint waypoint;
+    waypoint.position = position;
+    waypoint.stack = stack.entries();
+    waypoint.static_length = stack.static_length();
+    waypoint.effective_length = (position - stack.active().point).norm();
+    path.push_back(waypoint);
+  }
+  return path;
+}
+
+// A perfect tethered UAV: the tether is wrapped as `stack` says and its free segment is a
+// straight line or a catenary (as `model`); the commanded rates are integrated exactly on what
+// the sensors read (arc length and tangent angles), so localization with the same model is
+// exact and only the controllers are under test.
+class KinematicUav {
+ public:
+  KinematicUav(const ContactStack& stack, LocalizationModel model, const Vec3& start,
+               const ViewAngles& view)
+      : stack_(stack),
+        model_(model),
+        free_(sensed_of_free_segment(to_tether(start - stack.active().point), model)),
+        view_(view) {}
+
+  TetherReading reading() const {
+    return {free_.length + stack_.static_length(), free_.elevation, free_.azimuth};
+  }
+  const ViewAngles& view() const { return view_; }
+  Vec3 position() const {
+    return stack_.active().point + to_cartesian(chord_of_free_segment(free_, model_));
+  }
+
+  void fly(const FollowerCommand& command, double dt) {
+    free_.length = std::max(0.0, free_.length + command.tether.length_rate * dt);
+    free_.elevation += command.tether.elevation_rate * dt;
+    free_.azimuth += command.tether.azimuth_rate * dt;
+    // The sensor reports an elevation past the zenith from the other side.
+    if (free_.elevation > kHalfPi) {
+      free_.elevation = std::numbers::pi - free_.elevation;
+      free_.azimuth += std::numbers::pi;
+    }
+    free_.azimuth = wrap_angle(free_.azimuth);
+    view_.yaw = wrap_angle(view_.yaw + command.view.yaw_rate * dt);
+    view_.gimbal_pitch += command.view.gimbal_rate * dt;
+  }
+
+ private:
+  ContactStack stack_;
+  LocalizationModel model_;
+  TetherCoordinates free_;
+  ViewAngles view_;
+};
+
+struct Flight {
+  bool finished = false;
+  int ticks = 0;
+  std::vector<std::size_t> waypoints;  // the waypoint index after each tick
+  double azimuth_travel = 0.0;         // total |change| of the sensed azimuth, rad
+  bool used_position_in_cone = false;
+  bool commands_within_limits = true;
+  std::vector<Vec3> positions;  // the true position after each tick
+};
+
+Flight fly(PathFollower& follower, KinematicUav& uav, int max_ticks, const RateLimits& limits) {
+  Flight flight;
+  double last_azimuth = uav.reading().azimuth;
+  for (; flight.ticks < max_ticks && !follower.status().finished; ++flight.ticks) {
+    const FollowerCommand command = follower.tick(uav.reading(), uav.view(), kTick);
+    const FollowerStatus& status = follower.status();
+    EXPECT_FALSE(status.holding) << status.hold_reason;
+    EXPECT_TRUE(status.estimate.isApprox(uav.position(), 1e-9) ||
+                (status.estimate - uav.position()).norm() < 1e-9);
+    flight.waypoints.push_back(status.waypoint);
+    flight.used_position_in_cone = flight.used_position_in_cone || status.used_position_in_cone;
+    const double slack = 1.0 + 1e-9;
+    flight.commands_within_limits =
+        flight.commands_within_limits &&
+        std::abs(command.tether.length_rate) <= limits.length * slack &&
+        std::abs(command.tether.elevation_rate) <= limits.elevation * slack &&
+        std::abs(command.tether.azimuth_rate) <= limits.azimuth * slack &&
+        std::abs(command.view.yaw_rate) <= limits.yaw * slack &&
+        std::abs(command.view.gimbal_rate) <= limits.gimbal * slack;
+    uav.fly(command, kTick);
+    flight.positions.push_back(uav.position());
+    flight.azimuth_travel += std::abs(angle_difference(uav.reading().azimuth, last_azimuth));
+    last_azimuth = uav.reading().azimuth;
+  }
+  flight.finished = follower.status().finished;
+  return flight;
+}
+
+void expect_visits_in_order(const Flight& flight, std::size_t count) {
+  ASSERT_FALSE(flight.waypoints.empty());
+  std::size_t previous = 0;
+  for (const std::size_t index : flight.waypoints) {
+    EXPECT_GE(index, previous);
+    EXPECT_LE(index, previous + 1);  // no waypoint skipped on this sparse path
+    previous = index;
+  }
+  EXPECT_EQ(previous, count - 1);
+}
+
+struct Combination {
+  PrimitiveKind primitive;
+  LocalizationModel model;
+  const char* name;
+};
+constexpr Combination kCombinations[] = {
+    {PrimitiveKind::kPosition, LocalizationModel::kStraight, "position, straight"},
+    {PrimitiveKind::kPosition, LocalizationModel::kCatenary, "position, catenary"},
+    {PrimitiveKind::kVelocity, LocalizationModel::kStraight, "velocity, straight"},
+    {PrimitiveKind::kVelocity, LocalizationModel::kCatenary, "velocity, catenary"},
+};
+
+TEST(PathFollower, ReachesEveryWaypointWithBothPrimitivesAndModels) {
+  const ContactStack reel(Vec3(0.5, -0.5, 0.2));
+  const std::vector<Vec3> waypoints = {Vec3(1.5, 0.5, 1.5), Vec3(2.0, 1.5, 1.2),
+                                       Vec3(1.0, 2.0, 2.0), Vec3(0.0, 2.5, 1.5)};
+  const Vec3 view_target(3.0, 3.0, 0.0);
+  const RateLimits limits;
+  for (const Combination& combination : kCombinations) {
+    SCOPED_TRACE(combination.name);
+    PathFollowerConfig config;
+    config.primitive = combination.primitive;
+    config.localization = combination.model;
+    PathFollower follower(plan(reel, waypoints), view_target, limits, config);
+    KinematicUav uav(reel, combination.model, Vec3(1.0, -0.5, 1.0), ViewAngles{});
+    const Flight flight = fly(follower, uav, 20000, limits);
+    ASSERT_TRUE(flight.finished) << flight.ticks;
+    expect_visits_in_order(flight, waypoints.size());
+    EXPECT_TRUE(flight.commands_within_limits);
+    EXPECT_LE((uav.position() - waypoints.back()).norm(), config.acceptance_radius);
+    // Finished: it holds position at the last waypoint (and keeps the view).
+    for (int tick = 0; tick < 400; ++tick) {
+      uav.fly(follower.tick(uav.reading(), uav.view(), kTick), kTick);
+    }
+    EXPECT_TRUE(follower.status().finished);
+    EXPECT_LE((uav.position() - waypoints.back()).norm(), 0.05);
+  }
+}
+
+TEST(PathFollower, FliesAroundTwoContacts) {
+  ContactStack stack(Vec3::Zero());
+  stack.push(Vec3(2.0, 0.0, 2.0), 1);
+  stack.push(Vec3(2.0, 2.0, 2.0), 2);
+  const std::vector<Vec3> waypoints = {Vec3(3.0, 3.0, 2.5), Vec3(3.5, 2.5, 1.5),
+                                       Vec3(4.0, 3.5, 2.0)};
+  const RateLimits limits;
+  for (const Combination& combination : kCombinations) {
+    SCOPED_TRACE(combination.name);
+    PathFollowerConfig config;
+    config.primitive = combination.primitive;
+    config.localization = combination.model;
+    PathFollower follower(plan(stack, waypoints), Vec3(5.0, 5.0, 0.0), limits, config);
+    EXPECT_EQ(follower.stack().contact_count(), 2U);
+    KinematicUav uav(stack, combination.model, Vec3(2.5, 2.5, 2.2), ViewAngles{});
+    const Flight flight = fly(follower, uav, 20000, limits);
+    ASSERT_TRUE(flight.finished) << flight.ticks;
+    expect_visits_in_order(flight, waypoints.size());
+    EXPECT_EQ(follower.status().contact_count, 2U);
+  }
+}
+
+TEST(PathFollower, CatenaryVelocityCommandsMoveTheChordAsStraightOnesMoveTheTether) {
+  // The velocity primitive moves the chord; with the catenary model the follower converts the
+  // chord rates into the arc-length and tangent rates the vehicle's loops act on. A catenary
+  // UAV must then fly the very path a straight-tether UAV flies.
+  const ContactStack reel(Vec3::Zero());
+  const std::vector<Vec3> waypoints = {Vec3(2.0, 1.0, 0.5), Vec3(1.0, 2.0, 2.5),
+                                       Vec3(-1.0, 1.0, 1.0)};
+  const RateLimits limits;
+  std::vector<Vec3> paths[2];
+  for (const LocalizationModel model :
+       {LocalizationModel::kStraight, LocalizationModel::kCatenary}) {
+    PathFollowerConfig config;
+    config.primitive = PrimitiveKind::kVelocity;
+    config.localization = model;
+    PathFollower follower(plan(reel, waypoints), Vec3(3.0, 0.0, 0.0), limits, config);
+    KinematicUav uav(reel, model, Vec3(1.0, 0.0, 1.0), ViewAngles{});
+    const Flight flight = fly(follower, uav, 20000, limits);
+    ASSERT_TRUE(flight.finished);
+    paths[model == LocalizationModel::kCatenary ? 1 : 0] = flight.positions;
+  }
+  ASSERT_EQ(paths[0].size(), paths[1].size());
+  for (std::size_t tick = 0; tick < paths[0].size(); ++tick) {
+    // Both integrate the rates in 5 mm steps, on different coordinates: they differ by
+    // the discretization (about 2 mm here), not by the model (without the conversion the
+    // catenary UAV's chord would rise at about half the rate near the horizontal).
+    ASSERT_LT((paths[0][tick] - paths[1][tick]).norm(), 5e-3) << tick;
+  }
+}
+
+TEST(PathFollower, CatenaryVelocityCommandMovesTheUavStraightAtTheWaypoint) {
+  const ContactStack reel(Vec3::Zero());
+  const RateLimits limits;
+  PathFollowerConfig config;
+  config.primitive = PrimitiveKind::kVelocity;
+  config.localization = LocalizationModel::kCatenary;
+  Rng rng = make_rng(9);
+  std::uniform_real_distribution<double> coordinate(-3.0, 3.0);
+  std::uniform_real_distribution<double> height(0.3, 1.5);
+  constexpr double kInstant = 1e-6;  // s: the velocity, not a step, is compared
+  int compared = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec3 start(coordinate(rng), coordinate(rng), height(rng));
+    const Vec3 waypoint(coordinate(rng), coordinate(rng), height(rng));
+    PathFollower follower(plan(reel, {waypoint}), Vec3(5.0, 0.0, 0.0), limits, config);
+    KinematicUav uav(reel, LocalizationModel::kCatenary, start, ViewAngles{});
+    const FollowerCommand command = follower.tick(uav.reading(), uav.view(), kTick);
+    if (follower.status().finished || follower.status().used_position_in_cone) {
+      continue;
+    }
+    uav.fly(command, kInstant);
+    const Vec3 velocity = (uav.position() - start) / kInstant;
+    const Vec3 direction = (waypoint - start).normalized();
+    EXPECT_NEAR(velocity.normalized().dot(direction), 1.0, 1e-6);
+    EXPECT_LE(velocity.norm(), config.velocity.speed * (1.0 + 1e-5));
+    ++compared;
+  }
+  EXPECT_GT(compared, 150);
+}
+
+TEST(PathFollower, AzimuthThroughPiTurnsTheShortWay) {
+  // Behind the reel, crossing the -x axis where the azimuth jumps from +pi to -pi.
+  const ContactStack reel(Vec3::Zero());
+  const std::vector<Vec3> waypoints = {Vec3(-2.0, 1.0, 1.0), Vec3(-2.0, 0.3, 1.0),
+                                       Vec3(-2.0, -0.3, 1.0), Vec3(-2.0, -1.0, 1.0)};
+  const RateLimits limits;
+  for (const Combination& combination : kCombinations) {
+    SCOPED_TRACE(combination.name);
+    PathFollowerConfig config;
+    config.primitive = combination.primitive;
+    config.localization = combination.model;
+    PathFollower follower(plan(reel, waypoints), Vec3(-4.0, 0.0, 0.0), limits, config);
+    KinematicUav uav(reel, combination.model, Vec3(-2.0, 1.5, 1.2),
+                     view_towards(Vec3(-2.0, 1.5, 1.2), Vec3(-4.0, 0.0, 0.0)));
+    const Flight flight = fly(follower, uav, 20000, limits);
+    ASSERT_TRUE(flight.finished) << flight.ticks;
+    expect_visits_in_order(flight, waypoints.size());
+    // From atan2(1.5, -2) = 143 deg to atan2(-1, -2) = -153 deg is 64 deg through pi; the
+    // long way round would be 296 deg.
+    EXPECT_LT(flight.azimuth_travel, deg_to_rad(90.0));
+  }
+}
+
+TEST(PathFollower, VelocityPrimitiveCrossesTheZenithWithPositionControlInTheCone) {
+  // From the take-off point straight above the reel, over the top and down the other side.
+  const ContactStack reel(Vec3::Zero());
+  const std::vector<Vec3> waypoints = {Vec3(2.0, 0.0, 2.0), Vec3(1.0, 0.2, 2.8),
+                                       Vec3(0.0, 0.0, 3.0), Vec3(-1.0, -0.2, 2.8),
+                                       Vec3(-2.0, 0.0, 2.0)};
+  const RateLimits limits;
+  for (const LocalizationModel model :
+       {LocalizationModel::kStraight, LocalizationModel::kCatenary}) {
+    PathFollowerConfig config;
+    config.primitive = PrimitiveKind::kVelocity;
+    config.localization = model;
+    PathFollower follower(plan(reel, waypoints), Vec3(0.0, 4.0, 0.0), limits, config);
+    KinematicUav uav(reel, model, Vec3(0.0, 0.0, 1.0), ViewAngles{});
+    const Flight flight = fly(follower, uav, 40000, limits);
+    ASSERT_TRUE(flight.finished) << flight.ticks;
+    expect_visits_in_order(flight, waypoints.size());
+    EXPECT_TRUE(flight.used_position_in_cone);
+    EXPECT_TRUE(flight.commands_within_limits);
+  }
+}
+
+TEST(PathFollower, ViewMustBeOnTargetWhenRequired) {
+  const ContactStack reel(Vec3::Zero());
+  const Vec3 waypoint(2.0, 0.0, 1.0);
+  const Vec3 view_target(2.0, 3.0, 0.0);
+  const TetherCoordinates there = to_tether(waypoint);
+  const TetherReading reading{there.length, there.elevation, there.azimuth};
+  PathFollowerConfig config;
+  config.localization = LocalizationModel::kStraight;
+  const ViewAngles looking_away{0.0, 0.0};  // the task is at yaw pi / 2
+  {
+    PathFollower follower(plan(reel, {waypoint}), view_target, RateLimits{}, config);
+    const FollowerCommand command = follower.tick(reading, looking_away, kTick);
+    EXPECT_FALSE(follower.status().finished);  // in place, but not looking at the task
+    EXPECT_FALSE(command.view.on_target);
+    EXPECT_GT(command.view.yaw_rate, 0.0);
+    follower.tick(reading, view_towards(waypoint, view_target), kTick);
+    EXPECT_TRUE(follower.status().finished);
+  }
+  config.require_view_on_target = false;
+  PathFollower follower(plan(reel, {waypoint}), view_target, RateLimits{}, config);
+  follower.tick(reading, looking_away, kTick);
+  EXPECT_TRUE(follower.status().finished);
+}
+
+TEST(PathFollower, HoldsOnBadInputAndRecovers) {
+  const ContactStack reel(Vec3::Zero());
+  const std::vector<Vec3> waypoints = {Vec3(2.0, 1.0, 1.5), Vec3(1.0, 2.0, 1.5)};
+  PathFollowerConfig config;
+  PathFollower follower(plan(reel, waypoints), Vec3(3.0, 3.0, 0.0), RateLimits{}, config);
+  KinematicUav uav(reel, config.localization, Vec3(1.0, 0.0, 1.0), ViewAngles{});
+  FollowerCommand command = follower.tick(uav.reading(), uav.view(), kTick);
+  ASSERT_FALSE(follower.status().holding);
+  const Vec3 good_estimate = follower.status().estimate;
+  EXPECT_NE(command.tether.length_rate, 0.0);
+
+  const auto expect_hold = [&](const TetherReading& reading, const ViewAngles& view, double dt,
+                               const std::string& reason_word) {
+    const FollowerCommand held = follower.tick(reading, view, dt);
+    const FollowerStatus& status = follower.status();
+    EXPECT_TRUE(status.holding);
+    EXPECT_NE(status.hold_reason.find(reason_word), std::string::npos) << status.hold_reason;
+    EXPECT_EQ(held.tether.length_rate, 0.0);
+    EXPECT_EQ(held.tether.elevation_rate, 0.0);
+    EXPECT_EQ(held.tether.azimuth_rate, 0.0);
+    EXPECT_EQ(held.view.yaw_rate, 0.0);
+    EXPECT_EQ(held.view.gimbal_rate, 0.0);
+    EXPECT_EQ(status.estimate, good_estimate);  // the last good one
+  };
+  TetherReading reading = uav.reading();
+  reading.elevation = kNaN;
+  expect_hold(reading, uav.view(), kTick, "tether");
+  reading = uav.reading();
+  reading.arc_length = std::numeric_limits<double>::infinity();
+  expect_hold(reading, uav.view(), kTick, "tether");
+  reading.arc_length = -1.0;  // negative: nothing to localize with
+  expect_hold(reading, uav.view(), kTick, "negative");
+  expect_hold(uav.reading(), ViewAngles{kNaN, 0.0}, kTick, "view");
+  expect_hold(uav.reading(), uav.view(), 0.0, "time");
+  expect_hold(uav.reading(), uav.view(), -kTick, "time");
+  expect_hold(uav.reading(), uav.view(), kNaN, "time");
+
+  command = follower.tick(uav.reading(), uav.view(), kTick);
+  EXPECT_FALSE(follower.status().holding);
+  EXPECT_TRUE(follower.status().hold_reason.empty());
+  EXPECT_NE(command.tether.length_rate, 0.0);
+  // And it still gets there.
+  const Flight flight = fly(follower, uav, 20000, RateLimits{});
+  EXPECT_TRUE(flight.finished);
+}
+
+TEST(PathFollower, SyncsItsStackToEachWaypointsPlan) {
+  const Vec3 reel = Vec3::Zero();
+  const ContactPoint a{Vec3(1.0, 0.0, 1.0), 1};
+  const ContactPoint b{Vec3(1.0, 1.0, 1.0), 2};
+  const ContactPoint c{Vec3(0.0, 1.0, 1.0), 3};
+  const std::vector<std::vector<ContactPoint>> stacks = {{}, {a}, {a, b}, {a}, {c}, {c, b}, {}};
+  std::vector<PlannedWaypoint> path;
+  for (std::size_t index = 0; index < stacks.size(); ++index) {
+    ContactStack stack(reel);
+    for (const ContactPoint& contact : stacks[index]) {
+      stack.push(contact.point, contact.object);
+    }
+    // Alternating sides, so that a reading at one waypoint, read with the next one's stack,
+    // is not already at the next one.
+    const Vec3 offset(1.0, index % 2 == 0 ? 0.5 : -0.5, 0.5 + 0.1 * static_cast<double>(index));
+    path.push_back(plan(stack, {stack.active().point + offset})[0]);
+  }
+  PathFollowerConfig config;
+  config.localization = LocalizationModel::kStraight;
+  config.require_view_on_target = false;
+  PathFollower follower(path, Vec3(5.0, 0.0, 0.0), RateLimits{}, config);
+  for (std::size_t index = 0; index < path.size(); ++index) {
+    SCOPED_TRACE(index);
+    ASSERT_EQ(follower.status().waypoint, index);
+    const std::vector<ContactPoint>& planned = path[index].stack;
+    ASSERT_EQ(follower.stack().entries().size(), planned.size());
+    for (std::size_t entry = 0; entry < planned.size(); ++entry) {
+      EXPECT_EQ(follower.stack().entries()[entry].point, planned[entry].point);
+      EXPECT_EQ(follower.stack().entries()[entry].object, planned[entry].object);
+      EXPECT_DOUBLE_EQ(follower.stack().entries()[entry].static_length,
+                       planned[entry].static_length);
+    }
+    // The UAV exactly at this waypoint, its tether wrapped as planned there.
+    ContactStack stack(reel);
+    for (std::size_t entry = 1; entry < planned.size(); ++entry) {
+      stack.push(planned[entry].point, planned[entry].object);
+    }
+    const TetherSplit split = split_tether(stack, path[index].position);
+    follower.tick({split.commanded.length, split.commanded.elevation, split.commanded.azimuth},
+                  ViewAngles{}, kTick);
+    EXPECT_FALSE(follower.status().holding) << follower.status().hold_reason;
+    EXPECT_EQ(follower.status().contact_count, follower.stack().contact_count());
+  }
+  EXPECT_TRUE(follower.status().finished);
+}
+
+TEST(PathFollower, ShortReadingLocalizesWithTheContactsItReaches) {
+  // The plan's next waypoint wraps a far contact the tether has not reached yet.
+  ContactStack wrapped(Vec3::Zero());
+  wrapped.push(Vec3(4.0, 0.0, 0.0), 1);
+  std::vector<PlannedWaypoint> path = plan(wrapped, {Vec3(5.0, 1.0, 1.0)});
+  PathFollowerConfig config;
+  config.localization = LocalizationModel::kStraight;
+  PathFollower follower(path, Vec3(6.0, 0.0, 0.0), RateLimits{}, config);
+  const Vec3 uav(1.0, 1.0, 1.0);  // 1.7 m of tether, the plan's static length is 4 m
+  const TetherCoordinates from_reel = to_tether(uav);
+  const FollowerCommand command =
+      follower.tick({from_reel.length, from_reel.elevation, from_reel.azimuth}, {}, kTick);
+  EXPECT_FALSE(follower.status().holding);
+  EXPECT_TRUE(follower.status().estimate.isApprox(uav, 1e-12));
+  EXPECT_GT(command.tether.length_rate, 0.0);  // pays out toward the planned length
+}
+
+TEST(PathFollower, BadConstruction) {
+  EXPECT_THROW(PathFollower({}, Vec3::Zero(), RateLimits{}), std::invalid_argument);
+  PlannedWaypoint no_stack;
+  EXPECT_THROW(PathFollower({no_stack}, Vec3::Zero(), RateLimits{}), std::invalid_argument);
+  std::vector<PlannedWaypoint> path = plan(ContactStack(Vec3::Zero()), {Vec3(1, 0, 1)});
+  EXPECT_THROW(PathFollower(path, Vec3(kNaN, 0, 0), RateLimits{}), std::invalid_argument);
+  RateLimits negative;
+  negative.yaw = -0.1;
+  EXPECT_THROW(PathFollower(path, Vec3::Zero(), negative), std::invalid_argument);
+  negative = RateLimits{};
+  negative.length = -0.1;
+  EXPECT_THROW(PathFollower(path, Vec3::Zero(), negative), std::invalid_argument);
+  path[0].position.x() = kNaN;
+  EXPECT_THROW(PathFollower(path, Vec3::Zero(), RateLimits{}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tava
