@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "tava/core/random.hpp"
+#include "tava/tether/contact_planner.hpp"
 #include "tava/tether/localization.hpp"
 #include "tava/tether/path_follower.hpp"
 #include "tether/localization_reference.hpp"
@@ -96,15 +97,8 @@ BENCHMARK(BM_LocalizeCatenaryNumerical)->Unit(benchmark::kMicrosecond);
 // position, so that the follower keeps flying to waypoint 0 through every tick.
 void run_tick(benchmark::State& state, PrimitiveKind primitive) {
   const ContactStack stack = two_contact_stack();
-  std::vector<PlannedWaypoint> path;
-  for (const Vec3& position : {Vec3(2.0, 2.0, 12.0), Vec3(3.0, 2.0, 12.0)}) {
-    PlannedWaypoint waypoint;
-    waypoint.position = position;
-    waypoint.stack = stack.entries();
-    waypoint.static_length = stack.static_length();
-    waypoint.effective_length = (position - stack.active().point).norm();
-    path.push_back(waypoint);
-  }
+  const std::vector<PlannedWaypoint> path =
+      waypoints_with_stack(stack, {Vec3(2.0, 2.0, 12.0), Vec3(3.0, 2.0, 12.0)});
   PathFollowerConfig config;
   config.primitive = primitive;
   config.localization = LocalizationModel::kCatenary;

@@ -71,6 +71,8 @@ void write_text(const std::string& text, const std::string& out_path) {
   }
 }
 
+nlohmann::json json_of(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
 void write_json(const nlohmann::json& result, const std::string& out_path) {
   write_text(result.dump(2) + "\n", out_path);
 }

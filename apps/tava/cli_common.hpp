@@ -60,6 +60,9 @@ ScalarField compute_field(FieldName field, const LoadedMap& loaded, double& elap
 // Writes `text` to `out_path`, or to stdout when the path is empty; throws when it cannot.
 void write_text(const std::string& text, const std::string& out_path);
 
+// A point or vector as a JSON array [x, y, z].
+nlohmann::json json_of(const Vec3& v);
+
 // Writes `result` as indented JSON to `out_path`, or to stdout when the path is empty.
 void write_json(const nlohmann::json& result, const std::string& out_path);
 

@@ -13,8 +13,6 @@
 namespace tava::cli {
 namespace {
 
-nlohmann::json to_json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-
 struct MapInfoOptions {
   std::string scenario;
   std::string out;
@@ -49,7 +47,7 @@ int run_map_info(const MapInfoOptions& options) {
     const Index3 voxel = *geometry.voxel_containing(task.point);
     tasks.push_back({{"name", task.name},
                      {"affordance", task.affordance},
-                     {"point", to_json(task.point)},
+                     {"point", json_of(task.point)},
                      {"heading_deg", rad_to_deg(task.heading)},
                      {"distance_to_obstacle_m", distance.at(voxel)},
                      {"visibility_m", visibility.at(voxel)}});
@@ -65,17 +63,17 @@ int run_map_info(const MapInfoOptions& options) {
       {"source", loaded.scenario.source},
       {"dims", {geometry.dims.x(), geometry.dims.y(), geometry.dims.z()}},
       {"resolution", geometry.resolution},
-      {"origin", to_json(geometry.origin)},
-      {"bounds", {{"min", to_json(geometry.origin)}, {"max", to_json(geometry.max_corner())}}},
+      {"origin", json_of(geometry.origin)},
+      {"bounds", {{"min", json_of(geometry.origin)}, {"max", json_of(geometry.max_corner())}}},
       {"voxels", voxel_count},
       {"occupied_voxels", occupied},
       {"occupied_fraction", occupied_fraction},
       {"uav_radius", loaded.scenario.uav.radius},
       {"inflated_fraction", inflated_fraction},
       {"objects", objects},
-      {"reel", to_json(loaded.scenario.ugv.reel_position())},
+      {"reel", json_of(loaded.scenario.ugv.reel_position())},
       {"ugv",
-       {{"position", to_json(loaded.scenario.ugv.start.position)},
+       {{"position", json_of(loaded.scenario.ugv.start.position)},
         {"yaw_deg", rad_to_deg(loaded.scenario.ugv.start.yaw)}}},
       {"tasks", tasks},
       {"timings_ms",

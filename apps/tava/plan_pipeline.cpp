@@ -11,8 +11,6 @@
 
 namespace tava::cli {
 
-nlohmann::json json_of(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-
 PlanningSetup::PlanningSetup(const LoadedMap& loaded)
     : loaded_(loaded), model_(loaded.scenario.risk) {
   const auto clock = std::chrono::steady_clock::now();

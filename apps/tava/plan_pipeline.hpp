@@ -47,8 +47,6 @@ class PlanningSetup {
   double fields_ms_ = 0.0;
 };
 
-nlohmann::json json_of(const Vec3& v);
-
 // The plan's JSON (docs/formats.md, "tava plan"): viewpoint, path with contacts, risk,
 // reward, utility, breakdown, alternatives, search statistics and timings.
 nlohmann::json plan_json(const LoadedMap& loaded, const PlanningSetup& setup, const TaskSpec& task,

@@ -22,8 +22,6 @@ struct TetherContactsOptions {
   int max_contacts = ContactPlannerConfig{}.max_contacts;
 };
 
-nlohmann::json to_json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-
 const char* kind_name(ContactEvent::Kind kind) {
   return kind == ContactEvent::Kind::kPush ? "push" : "pop";
 }
@@ -65,7 +63,7 @@ int run_tether_contacts(const TetherContactsOptions& options) {
     const PlannedWaypoint& planned = plan.waypoints[index];
     nlohmann::json contacts = nlohmann::json::array();
     for (std::size_t n = 1; n < planned.stack.size(); ++n) {
-      contacts.push_back({{"point", to_json(planned.stack[n].point)},
+      contacts.push_back({{"point", json_of(planned.stack[n].point)},
                           {"object", name_of(planned.stack[n].object)}});
     }
     const double total = planned.static_length + planned.effective_length;
@@ -75,7 +73,7 @@ int run_tether_contacts(const TetherContactsOptions& options) {
     }
     waypoints.push_back({{"index", index},
                          {"line", path.lines[index]},
-                         {"position", to_json(planned.position)},
+                         {"position", json_of(planned.position)},
                          {"contacts", contacts},
                          {"static_length", planned.static_length},
                          {"effective_length", planned.effective_length},
@@ -88,14 +86,14 @@ int run_tether_contacts(const TetherContactsOptions& options) {
     events.push_back({{"kind", kind_name(event.kind)},
                       {"waypoint", event.waypoint},
                       {"line", path.lines[event.waypoint]},
-                      {"point", to_json(event.point)},
+                      {"point", json_of(event.point)},
                       {"object", name_of(event.object)},
                       {"depth", event.depth}});
   }
   const nlohmann::json result = {
       {"scenario", loaded.scenario.name},
       {"path_file", path.source},
-      {"reel", to_json(reel)},
+      {"reel", json_of(reel)},
       {"uav_radius", loaded.scenario.uav.radius},
       {"max_tether_length", config.max_tether_length},
       {"contact_limit", config.max_contacts},

@@ -25,8 +25,6 @@ struct ViewpointsOptions {
   std::size_t limit = 100;
 };
 
-nlohmann::json to_json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-
 void write_figure(const LoadedMap& loaded, const QualityMap& quality, const TaskSpec& task,
                   const std::string& path) {
   const ViewpointCandidate& best = quality.candidates.front();
@@ -67,7 +65,7 @@ int run_viewpoints(const ViewpointsOptions& options) {
   nlohmann::json viewpoints = nlohmann::json::array();
   for (const ViewpointReward& viewpoint : model.viewpoints) {
     viewpoints.push_back({{"id", viewpoint.id},
-                          {"direction", to_json(viewpoint.direction)},
+                          {"direction", json_of(viewpoint.direction)},
                           {"manifold", viewpoint.manifold_rank},
                           {"value", viewpoint.manifold_value},
                           {"reward", viewpoint.reward}});
@@ -76,7 +74,7 @@ int run_viewpoints(const ViewpointsOptions& options) {
   for (std::size_t n = 0; n < std::min(options.limit, quality.candidates.size()); ++n) {
     const ViewpointCandidate& candidate = quality.candidates[n];
     candidates.push_back(
-        {{"position", to_json(candidate.position)},
+        {{"position", json_of(candidate.position)},
          {"voxel", {candidate.voxel.x(), candidate.voxel.y(), candidate.voxel.z()}},
          {"reward", candidate.reward},
          {"manifold", candidate.manifold_rank},
@@ -87,7 +85,7 @@ int run_viewpoints(const ViewpointsOptions& options) {
                                  {"task",
                                   {{"name", task.name},
                                    {"affordance", task.affordance},
-                                   {"point", to_json(task.point)},
+                                   {"point", json_of(task.point)},
                                    {"heading_deg", rad_to_deg(task.heading)}}},
                                  {"study",
                                   {{"viewpoints_file", loaded.scenario.viewpoint_study->viewpoints},

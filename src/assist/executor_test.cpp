@@ -71,15 +71,7 @@ class IdealVehicle final : public TetheredVehicle {
 };
 
 std::vector<PlannedWaypoint> straight_path(const std::vector<Vec3>& points) {
-  std::vector<PlannedWaypoint> path;
-  for (const Vec3& point : points) {
-    PlannedWaypoint waypoint;
-    waypoint.position = point;
-    waypoint.stack = {ContactPoint{Vec3::Zero()}};
-    waypoint.effective_length = point.norm();
-    path.push_back(waypoint);
-  }
-  return path;
+  return waypoints_with_stack(ContactStack(Vec3::Zero()), points);
 }
 
 ExecutorConfig straight_config() {

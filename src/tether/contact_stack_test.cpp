@@ -4,6 +4,9 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
+
+#include "tava/tether/contact_planner.hpp"
 
 namespace tava {
 namespace {
@@ -41,6 +44,19 @@ TEST(ContactStack, SplitAndInverseAgree) {
   EXPECT_NEAR(split.commanded.length, split.effective.length + split.static_length, 1e-12);
   EXPECT_EQ(split.commanded.elevation, split.effective.elevation);
   EXPECT_TRUE(position_from_tether(stack, split.commanded).isApprox(uav, 1e-12));
+}
+
+TEST(ContactStack, WaypointsWithAFixedStackCarryItsLengths) {
+  ContactStack stack(Vec3::Zero());
+  stack.push(Vec3(3.0, 0.0, 0.0), 1);
+  const std::vector<PlannedWaypoint> path =
+      waypoints_with_stack(stack, {Vec3(3.0, 4.0, 0.0), Vec3(3.0, 0.0, 2.0)});
+  ASSERT_EQ(path.size(), 2U);
+  EXPECT_EQ(path[1].contact_count(), 1U);
+  EXPECT_EQ(path[0].active().point, Vec3(3.0, 0.0, 0.0));
+  EXPECT_DOUBLE_EQ(path[0].static_length, 3.0);
+  EXPECT_DOUBLE_EQ(path[0].effective_length, 4.0);
+  EXPECT_DOUBLE_EQ(path[1].effective_length, 2.0);
 }
 
 }  // namespace

@@ -21,16 +21,7 @@ constexpr double kTick = 0.05;  // 20 Hz, the simulator's telemetry period
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::vector<PlannedWaypoint> plan(const ContactStack& stack, const std::vector<Vec3>& positions) {
-  std::vector<PlannedWaypoint> path;
-  for (const Vec3& position : positions) {
-    PlannedWaypoint waypoint;
-    waypoint.position = position;
-    waypoint.stack = stack.entries();
-    waypoint.static_length = stack.static_length();
-    waypoint.effective_length = (position - stack.active().point).norm();
-    path.push_back(waypoint);
-  }
-  return path;
+  return waypoints_with_stack(stack, positions);
 }
 
 // A perfect tethered UAV: the tether is wrapped as `stack` says and its free segment is a

@@ -51,6 +51,12 @@ struct ContactPlan {
   std::size_t max_contact_count = 0;  // most contacts at once along the path
 };
 
+// The waypoints of a path flown with a fixed contact stack (no wrap or release along it): a
+// path in open space with the reel's stack, or a path beyond known contacts. For tests,
+// benchmarks and hand-made plans; plan_contacts is what finds the contacts of a real path.
+std::vector<PlannedWaypoint> waypoints_with_stack(const ContactStack& stack,
+                                                  const std::vector<Vec3>& positions);
+
 // Plans the contacts of a path flown from the reel. `map` is the original (not inflated)
 // map: the tether may pass through inflated space, contacts form on real obstacle surfaces.
 // Throws InfeasibleError naming the waypoint and the object when a contact would form on an
