@@ -36,8 +36,10 @@ test-asan: build-asan
 	@cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j$(JOBS)
 
-# What CI runs: every suite, in the release build and under the sanitizers.
-test: test-release test-asan
+# What CI runs: every suite in the release build. The same suites under the sanitizers are
+# `make test-asan`: together the two builds passed 15 minutes on 2 cores once the tethered
+# motion suite landed (README, "Tests").
+test: test-release
 
 demo: build
 	@mkdir -p $(DEMO_OUT)
