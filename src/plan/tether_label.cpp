@@ -18,8 +18,8 @@ std::size_t TetherLabels::AnchorKeyHash::operator()(const AnchorKey& key) const 
 TetherLabels::TetherLabels(const VoxelMap& map, const Vec3& reel, const RiskSearchConfig& config)
     : map_(map),
       config_(config),
-      // The active contact's own obstacle touches the triangle at that corner; ignore it there.
-      triangle_margin_(2.0 * config.contacts.contact_offset + 1e-6),
+      // The same margin as plan_contacts, so the search and the planned path agree on relaxing.
+      triangle_margin_(config.contacts.relax_margin),
       reel_sight_(map.geometry().voxel_count(), -1) {
   nodes_.push_back(AnchorNode{reel, kFreeSpace, 0, 0, 0.0});
 }
