@@ -56,16 +56,6 @@ std::string nearest_object(const VoxelMap& map, const Vec3& point, double reach)
                                    : "'" + map.object(best_object).name + "'";
 }
 
-// The inflated map as a voxel map with one object, so rays can walk it.
-VoxelMap inflated_map(const InflatedMask& inflated) {
-  VoxelMap map(inflated.geometry);
-  const ObjectId blocked = map.add_object({"inflated obstacles", {0, 0, 0}, false});
-  for (std::size_t index = 0; index < inflated.blocked.size(); ++index) {
-    if (inflated.blocked[index] != 0) map.set(index, blocked);
-  }
-  return map;
-}
-
 }  // namespace
 
 void check_path(const LoadedMap& loaded, const InflatedMask& inflated, const PathFile& path,
@@ -77,7 +67,7 @@ void check_path(const LoadedMap& loaded, const InflatedMask& inflated, const Pat
   // the radius plus a voxel's diagonal.
   const double reach = radius + std::sqrt(3.0) * grid.resolution;
   const Vec3 reel = loaded.scenario.ugv.reel_position();
-  const VoxelMap blocked = inflated_map(inflated);
+  const VoxelMap blocked = inflated_voxel_map(inflated);
   // Waypoint by waypoint, so the first line that breaks a rule is the one reported.
   for (std::size_t index = 0; index < path.waypoints.size(); ++index) {
     const Vec3& waypoint = path.waypoints[index];

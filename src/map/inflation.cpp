@@ -80,4 +80,13 @@ InflatedMask inflate_obstacles(const VoxelMap& map, const ScalarField& distance,
   return mask;
 }
 
+VoxelMap inflated_voxel_map(const InflatedMask& mask) {
+  VoxelMap map(mask.geometry);
+  const ObjectId blocked = map.add_object({"inflated obstacles", {0, 0, 0}, false});
+  for (std::size_t index = 0; index < mask.blocked.size(); ++index) {
+    if (mask.blocked[index] != 0) map.set(index, blocked);
+  }
+  return map;
+}
+
 }  // namespace tava

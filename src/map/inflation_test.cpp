@@ -95,5 +95,17 @@ TEST(InflateObstacles, RejectsBadRadiusAndMismatchedField) {
   EXPECT_THROW(inflate_obstacles(other, distance, 0.2), std::invalid_argument);
 }
 
+TEST(Inflation, TheMaskAsAVoxelMapBlocksExactlyItsVoxels) {
+  InflatedMask mask;
+  mask.geometry = GridGeometry{Vec3::Zero(), 0.5, Index3(3, 2, 2)};
+  mask.blocked = {0, 1, 0, 0, 1, 1, 0, 0, 0, 0, 0, 1};
+  const VoxelMap map = inflated_voxel_map(mask);
+  ASSERT_EQ(map.object_count(), 1U);
+  EXPECT_FALSE(map.object(1).tether_contact_allowed);
+  for (std::size_t index = 0; index < mask.blocked.size(); ++index) {
+    EXPECT_EQ(map.occupied(index), mask.blocked[index] != 0) << index;
+  }
+}
+
 }  // namespace
 }  // namespace tava

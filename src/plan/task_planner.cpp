@@ -44,11 +44,7 @@ std::vector<RiskState> risk_states_of(const PlanningWorld& world, const ContactP
 
 void validate_plan(const PlanningWorld& world, const ContactPlan& plan) {
   const GridGeometry& geometry = world.free.geometry;
-  VoxelMap inflated(geometry);
-  const ObjectId blocked = inflated.add_object({"inflated obstacle", {0, 0, 0}, false});
-  for (std::size_t index = 0; index < world.free.blocked.size(); ++index) {
-    if (world.free.blocked[index] != 0) inflated.set(index, blocked);
-  }
+  const VoxelMap inflated = inflated_voxel_map(world.free);
   for (std::size_t n = 0; n < plan.waypoints.size(); ++n) {
     const PlannedWaypoint& waypoint = plan.waypoints[n];
     const std::optional<Index3> voxel = geometry.voxel_containing(waypoint.position);

@@ -26,4 +26,8 @@ struct InflatedMask {
 // a negative or NaN radius or a field that is not on the map's grid.
 InflatedMask inflate_obstacles(const VoxelMap& map, const ScalarField& distance, double radius);
 
+// The mask as a voxel map with one object ("inflated obstacles", no tether contact), so that
+// rays and line of sight can walk the space the UAV's centre may not enter.
+VoxelMap inflated_voxel_map(const InflatedMask& mask);
+
 }  // namespace tava
