@@ -91,8 +91,9 @@ nlohmann::json plan_json(const LoadedMap& loaded, const PlanningSetup& setup, co
                          {"element_risk", plan.breakdown.states[n].element_risk}});
   }
   nlohmann::json alternatives = nlohmann::json::array();
-  for (const ViewpointChoice& choice : plan.alternatives)
+  for (const ViewpointChoice& choice : plan.alternatives) {
     alternatives.push_back(choice_json(choice));
+  }
   return {
       {"scenario", loaded.scenario.name},
       {"task",

@@ -42,9 +42,10 @@ class IdealVehicle final : public TetheredVehicle {
     check_command(command, limits_);
     command_ = command;
     ++commands_sent;
-    if (time_ >= corrupt_from_)
+    if (time_ >= corrupt_from_) {
       moved_while_corrupt |= command.length_rate != 0.0 || command.elevation_rate != 0.0 ||
                              command.azimuth_rate != 0.0;
+    }
   }
   void take_off() override { state_ = FlightState::kTakingOff; }
   void land() override { state_ = FlightState::kPerched; }

@@ -150,6 +150,7 @@ TEST(RiskSearch, PathToReproducesTheFieldsRisk) {
     const std::vector<FieldState> path = field.path_to(voxel);
     if (path.empty()) continue;
     std::vector<Index3> voxels;
+    voxels.reserve(path.size());
     for (const FieldState& state : path) voxels.push_back(state.voxel);
     EXPECT_EQ(voxels.front(), Index3::Zero());
     EXPECT_EQ(voxels.back(), voxel);
