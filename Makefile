@@ -41,16 +41,26 @@ test-asan: build-asan
 # motion suite landed (README, "Tests").
 test: test-release
 
+# The indoor mission of the paper in the simulator: the autonomous mission (each task's
+# viewpoint of best utility), then the same tasks flown to their viewpoints of highest reward,
+# as the paper flew them (docs/validation.md, "The assist mission"); each with its figure.
 demo: build
 	@mkdir -p $(DEMO_OUT)
 	@$(BUILD)/tava map info --scenario scenarios/indoor-mockup.yaml --out $(DEMO_OUT)/indoor-mockup-info.json
 	@$(BUILD)/tava map render --scenario scenarios/indoor-mockup.yaml --out $(DEMO_OUT)/indoor-mockup.svg
-	@$(BUILD)/tava map render --scenario scenarios/indoor-mockup.yaml --field distance --z 1.0 \
-	  --out $(DEMO_OUT)/indoor-mockup-distance-1m.svg
 	@$(PYTHON) scripts/demo_summary.py $(DEMO_OUT)/indoor-mockup-info.json
-	@echo "The map's picture:     $(DEMO_OUT)/indoor-mockup.svg"
-	@echo "Distance slice at 1 m: $(DEMO_OUT)/indoor-mockup-distance-1m.svg"
-	@echo "Full map info (JSON):  $(DEMO_OUT)/indoor-mockup-info.json"
+	@$(BUILD)/tava assist --scenario scenarios/indoor-mockup.yaml --task pass-gap --task grasp-sensor \
+	  --out $(DEMO_OUT)/indoor-mission.json --figure $(DEMO_OUT)/indoor-mission.svg 2>$(DEMO_OUT)/indoor-mission.log
+	@$(PYTHON) scripts/mission_summary.py $(DEMO_OUT)/indoor-mission.json
+	@$(BUILD)/tava assist --scenario scenarios/indoor-mockup.yaml --task pass-gap --task grasp-sensor \
+	  --viewpoint pass-gap=3.35,1.95,1.05 --viewpoint grasp-sensor=4.95,2.25,1.55 \
+	  --out $(DEMO_OUT)/indoor-mission-paper.json --figure $(DEMO_OUT)/indoor-mission-paper.svg \
+	  2>$(DEMO_OUT)/indoor-mission-paper.log
+	@$(PYTHON) scripts/mission_summary.py $(DEMO_OUT)/indoor-mission-paper.json
+	@echo "The map's picture:           $(DEMO_OUT)/indoor-mockup.svg"
+	@echo "The mission's figure:        $(DEMO_OUT)/indoor-mission.svg"
+	@echo "Flown as the paper flew it:  $(DEMO_OUT)/indoor-mission-paper.svg"
+	@echo "Reports (JSON) and logs:     $(DEMO_OUT)/indoor-mission*.json, *.log"
 
 # Benchmarks (not tests): writes docs/performance.md, each kernel beside its reference.
 bench: build
@@ -63,9 +73,12 @@ bench: build
 	  --out docs/performance.md
 	@echo "wrote docs/performance.md"
 
-# The tethered-motion experiments in the simulator: rewrites their section of docs/validation.md.
+# The tethered-motion experiments in the simulator, then the risk-aware planner against its
+# baselines: each rewrites its own section of docs/validation.md.
 validate: build
 	@$(PYTHON) scripts/validate_tether.py --tava $(BUILD)/tava --work $(DEMO_OUT)/validation
+	@$(PYTHON) scripts/validate_planning.py --tava $(BUILD)/tava --work $(DEMO_OUT)/validation
+	@$(PYTHON) scripts/validate_missions.py --tava $(BUILD)/tava --work $(DEMO_OUT)/validation
 
 format: setup
 	@clang-format -i $(SOURCES)

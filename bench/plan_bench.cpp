@@ -5,11 +5,14 @@
 //                             direction components per voxel, all seven risk elements, the
 //                             tether label (contacts, static length) in the search; one thread.
 //   BM_PlainDijkstraIndoor    the same grid and moves, one state per voxel, additive cost.
+//   BM_MinRiskFieldIndoorReference  the first, straightforward version of the min-risk field
+//                             (src/plan/risk_search_reference.hpp), on the same inputs.
 
 #include <benchmark/benchmark.h>
 
 #include <string>
 
+#include "plan/risk_search_reference.hpp"
 #include "tava/map/distance_field.hpp"
 #include "tava/map/inflation.hpp"
 #include "tava/map/visibility_field.hpp"
@@ -61,6 +64,24 @@ void BM_MinRiskFieldIndoor(benchmark::State& state) {
   state.counters["expanded_states"] = static_cast<double>(expanded);
 }
 BENCHMARK(BM_MinRiskFieldIndoor)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+void BM_MinRiskFieldIndoorReference(benchmark::State& state) {
+  const IndoorWorld& world = indoor();
+  const RiskModel model(world.scenario.risk);
+  const RiskStepCosts costs(model, world.distance, world.visibility, world.scenario.uav.radius);
+  RiskSearchConfig config;
+  config.contacts.max_tether_length = world.scenario.uav.max_tether_length;
+  std::size_t expanded = 0;
+  for (auto _ : state) {
+    const plan_detail::reference::ReferenceField field =
+        plan_detail::reference::reference_risk_field(
+            world.map, world.free, world.scenario.ugv.reel_position(), world.start, costs, config);
+    expanded = field.expanded;
+    benchmark::DoNotOptimize(expanded);
+  }
+  state.counters["expanded_states"] = static_cast<double>(expanded);
+}
+BENCHMARK(BM_MinRiskFieldIndoorReference)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_PlainDijkstraIndoor(benchmark::State& state) {
   const IndoorWorld& world = indoor();

@@ -12,6 +12,13 @@
 # include/tava/risk/risk_model.hpp); a test keeps the two in step. Format: docs/formats.md,
 # "Risk configuration". Angles are in degrees (keys ending in _deg), lengths in metres.
 
+# The step, metres, that the per-state constants below describe: the staircase's 0.4 m voxels
+# (§3.5). On a grid of resolution h a state stands for h / calibration_step calibrated states:
+# its locale and traverse risks compound as 1 - (1 - r)^(h / calibration_step), a hazard per
+# metre of flight, so a finer grid does not make the same flight riskier. Action elements are
+# left alone: action length already scales with the step, and a turn is an event.
+calibration_step: 0.4
+
 elements:
   # Locale: clearance, the distance from the UAV's surface to the closest obstacle (its centre's
   # distance minus the flight tolerance, §3.2), metres.

@@ -97,7 +97,9 @@ def render(localization_rows, primitive_results, contact_results, failures):
              "defaults (`SimConfig` in include/tava/sim/tethered_uav_sim.hpp): hover wander "
              "0.1 m per axis (correlation 1.5 s), encoder noise 3 mm, angle noise 0.005 rad, "
              "free tether a catenary with 0.0061 kg/m and a horizontal tension of 0.19 N, "
-             "contacts slip along their edges and release 0.05 rad past straight, 20 Hz control. Every figure below is measured "
+             "contacts slip along their edges and release 0.05 rad past straight after 0.5 s "
+             "wrapped, 20 Hz control, contact feedback on (the follower moves its contacts "
+             "along their edges). Every figure below is measured "
              "here; the published figure stands beside it.", ""]
 
     lines += ["### Localization: 24 targets on the -45° half-plane (cited-methods §1.5)", "",
@@ -143,7 +145,8 @@ def render(localization_rows, primitive_results, contact_results, failures):
     lines += [""]
 
     lines += ["### Tether contacts in iros-column (cited-methods §2.5)", "",
-              "Six seeds per path (the paper: six trials per set).", "",
+              "Six seeds per path (the paper: six trials per set); collisions are the UAV's sphere "
+              "touching the shaft or the floor, summed over the six flights.", "",
               "| set | path | waypoints | planned contacts (max) | formed in sim (mean) | "
               "completed | collisions | cross-track mean (m), sim | published |",
               "|---|---|---|---|---|---|---|---|---|"]

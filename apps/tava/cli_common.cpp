@@ -11,11 +11,6 @@
 
 namespace tava::cli {
 
-double milliseconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
 LoadedMap load_map(const std::string& scenario_path) {
   auto start = std::chrono::steady_clock::now();
   LoadedMap loaded{load_scenario(scenario_path), {}, 0.0, 0.0};

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tava/core/stopwatch.hpp"
 #include "tava/map/scalar_field.hpp"
 #include "tava/map/voxel_map.hpp"
 #include "tava/render/map_picture.hpp"
@@ -39,6 +40,7 @@ void add_viewpoints(CLI::App& app, CommandList& commands);
 void add_tether_contacts(CLI::App& tether_command, CommandList& commands);
 void add_fly(CLI::App& app, CommandList& commands);
 void add_plan(CLI::App& app, CommandList& commands);
+void add_assist(CLI::App& app, CommandList& commands);
 
 // A scenario with its map built, and how long each step took.
 struct LoadedMap {
@@ -68,8 +70,5 @@ void write_json(const nlohmann::json& result, const std::string& out_path);
 
 // The UGV, reel and tasks of a scenario, for pictures.
 MapMarkers markers_of(const Scenario& scenario);
-
-// Milliseconds since `start` on the steady clock.
-double milliseconds_since(std::chrono::steady_clock::time_point start);
 
 }  // namespace tava::cli

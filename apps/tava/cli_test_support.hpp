@@ -65,4 +65,29 @@ class CliTest : public ::testing::Test {
   fs::path work_;
 };
 
+// A 4 x 3 m room at 0.2 m with a pillar the tether may wrap, the UGV before it and the shipped
+// viewpoint study, so planning takes milliseconds. `objects` are more entries of map.objects,
+// `tasks` the entries of tasks (YAML list items, each line starting with "  - " or "    - ").
+inline std::string pillar_room(const std::string& name, const std::string& objects,
+                               const std::string& tasks) {
+  const std::string study = std::string(TAVA_SOURCE_DIR) + "/data/viewpoint-study";
+  return "name: " + name +
+         "\n"
+         "map:\n"
+         "  bounds: {min: [0, 0, -0.2], max: [4, 3, 2.4]}\n"
+         "  resolution: 0.2\n"
+         "  objects:\n"
+         "    - {name: floor, ground: {height: 0.0}}\n"
+         "    - {name: pillar, box: {center: [2.0, 1.5, 1.2], size: [0.4, 0.4, 2.4]},\n"
+         "       tether_contact: true}\n" +
+         objects +
+         "ugv:\n"
+         "  position: [0.6, 1.5, 0.0]\n"
+         "  reel_offset: [0.0, 0.0, 0.2]\n"
+         "uav: {radius: 0.2, max_tether_length: 8.0}\n" +
+         (tasks.empty() ? std::string() : "tasks:\n" + tasks) +
+         "viewpoint_study:\n  viewpoints: " + study + "/viewpoints.csv\n  trials: " + study +
+         "/trials.csv\n";
+}
+
 }  // namespace tava::cli_test

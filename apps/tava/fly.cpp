@@ -6,10 +6,13 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <numbers>
+#include <optional>
 
 #include "cli_common.hpp"
+#include "flight_setup.hpp"
 #include "path_check.hpp"
 #include "plan_pipeline.hpp"
 #include "tava/assist/executor.hpp"
@@ -17,6 +20,7 @@
 #include "tava/core/angles.hpp"
 #include "tava/core/error.hpp"
 #include "tava/sim/tethered_uav_sim.hpp"
+#include "tava/tether/contact_edge.hpp"
 #include "tava/tether/contact_planner.hpp"
 
 namespace tava::cli {
@@ -36,6 +40,7 @@ struct FlyOptions {
   double smoothness_step = 0.5;
   double plausibility_margin = 1.0;  // m beyond the map an estimate may lie before it is a fault
   bool contact_slip = true;
+  bool contact_feedback = true;  // the follower moves contacts along their edges
 };
 
 // What the observer gathers from every control tick, against the simulator's ground truth.
@@ -58,23 +63,6 @@ const TaskSpec* view_task(const Scenario& scenario, const std::string& name) {
   throw InputError(scenario.source, "no task '" + name + "' to look at");
 }
 
-nlohmann::json events_json(const TetheredUavSim& sim) {
-  nlohmann::json events = nlohmann::json::array();
-  for (const SimEvent& event : sim.events()) {
-    events.push_back({{"time_s", event.time},
-                      {"kind", to_string(event.kind)},
-                      {"position", json_of(event.position)},
-                      {"object", event.object}});
-  }
-  return events;
-}
-
-std::size_t count_events(const TetheredUavSim& sim, SimEvent::Kind kind) {
-  std::size_t count = 0;
-  for (const SimEvent& event : sim.events()) count += event.kind == kind ? 1U : 0U;
-  return count;
-}
-
 int run_fly(const FlyOptions& options) {
   const LoadedMap loaded = load_map(options.scenario);
   const Scenario& scenario = loaded.scenario;
@@ -91,29 +79,20 @@ int run_fly(const FlyOptions& options) {
   spdlog::info("planned {} waypoints: {} contact events, at most {} contacts at once",
                plan.waypoints.size(), plan.events.size(), plan.max_contact_count);
 
-  SimConfig sim_config;
-  sim_config.seed = options.seed;
-  sim_config.hover_wander = options.hover_wander;
-  sim_config.contact_slip = options.contact_slip;
-  sim_config.take_off_height = scenario.uav.hover_height;
-  TetheredUavSim sim(loaded.map, reel, scenario.uav.radius, scenario.uav.max_tether_length,
-                     scenario.uav.rate_limits(), sim_config);
+  TetheredUavSim sim(
+      loaded.map, reel, scenario.uav.radius, scenario.uav.max_tether_length,
+      scenario.uav.rate_limits(),
+      sim_config_for(scenario, options.seed, options.hover_wander, options.contact_slip));
   ExecutorConfig executor_config;
   executor_config.follower.primitive = options.primitive;
   executor_config.follower.localization = options.localization;
-  // Localization has failed when it puts the UAV inside an obstacle or well outside the map
-  // (beyond the margin that sag, noise and wander explain near the map's sides).
+  if (options.contact_feedback) {
+    executor_config.follower.contact_feedback.edge = [&loaded](const ContactPoint& contact) {
+      return contact_edge_in(loaded.map, contact);
+    };
+  }
   executor_config.estimate_plausible =
-      [&loaded, margin = options.plausibility_margin](const Vec3& estimate) {
-        const GridGeometry& geometry = loaded.map.geometry();
-        const Vec3 low = geometry.origin - Vec3::Constant(margin);
-        const Vec3 high = geometry.max_corner() + Vec3::Constant(margin);
-        if ((estimate.array() < low.array()).any() || (estimate.array() > high.array()).any()) {
-          return false;
-        }
-        const std::optional<Index3> voxel = geometry.voxel_containing(estimate);
-        return !voxel || !loaded.map.occupied(*voxel);
-      };
+      plausible_estimate_rule(loaded.map, options.plausibility_margin);
   Executor executor(sim, executor_config);
 
   start = std::chrono::steady_clock::now();
@@ -179,6 +158,7 @@ int run_fly(const FlyOptions& options) {
       {"localization",
        options.localization == LocalizationModel::kCatenary ? "catenary" : "straight"},
       {"seed", options.seed},
+      {"contact_feedback", options.contact_feedback},
       {"completed", flight.outcome == ExecutionOutcome::kCompleted},
       {"outcome", to_string(flight.outcome)},
       {"reason", flight.reason},
@@ -246,6 +226,8 @@ void add_fly(CLI::App& app, CommandList& commands) {
                    "hover disturbance, per-axis std. dev. in metres")
       ->check(CLI::Range(0.0, 2.0));
   command->add_flag("!--no-slip", options->contact_slip, "contacts do not slip along edges");
+  command->add_flag("!--no-contact-feedback", options->contact_feedback,
+                    "localize from the planned contacts, not moved along their edges");
   command
       ->add_option("--plausibility-margin", options->plausibility_margin,
                    "hold when the estimate leaves the map by more than this, metres")

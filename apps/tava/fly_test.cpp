@@ -46,6 +46,21 @@ TEST_F(CliTest, FlyReportsTheFlightAgainstGroundTruth) {
   EXPECT_EQ(nlohmann::json::parse(again.out)["cross_track_error_m"], json["cross_track_error_m"]);
 }
 
+// issue 4: a shipped two-contact path flies without touching the shaft, with both contacts
+// wrapped and contact feedback on (about 0.3 s in Release).
+TEST_F(CliTest, FlyTwoContactPathWithoutCollision) {
+  const CommandResult result =
+      tava("fly --scenario " + kSource + "/scenarios/iros-column.yaml --path " + kSource +
+           "/scenarios/paths/iros-column/two-contacts.txt --seed 1");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const nlohmann::json json = nlohmann::json::parse(result.out);
+  EXPECT_TRUE(json["completed"].get<bool>()) << json["reason"];
+  EXPECT_TRUE(json["contact_feedback"].get<bool>());
+  EXPECT_EQ(json["contacts"]["planned_max"], 2);
+  EXPECT_GE(json["contacts"]["formed"].get<int>(), 2);
+  EXPECT_EQ(json["collisions"], 0);
+}
+
 TEST_F(CliTest, FlyRejectsBadPathsAndOptions) {
   const std::string short_path = write("short.txt", "0 0 1.5\n").string();
   CommandResult result = tava("fly --scenario " + kLab + " --path " + short_path);
@@ -65,31 +80,15 @@ TEST_F(CliTest, FlyRejectsBadPathsAndOptions) {
   EXPECT_EQ(tava("fly --scenario " + kLab).exit_code, 2);
 }
 
-// A small room with one pillar and the shipped viewpoint study, so the planner runs in
-// milliseconds.
-std::string small_room(const std::string& study) {
-  return "name: small-room\n"
-         "map:\n"
-         "  bounds: {min: [0, 0, -0.2], max: [4, 3, 2.4]}\n"
-         "  resolution: 0.2\n"
-         "  objects:\n"
-         "    - {name: floor, ground: {height: 0.0}}\n"
-         "    - {name: pillar, box: {center: [2.0, 1.5, 1.2], size: [0.4, 0.4, 2.4]},\n"
-         "       tether_contact: true}\n"
-         "ugv:\n"
-         "  position: [0.6, 1.5, 0.0]\n"
-         "  reel_offset: [0.0, 0.0, 0.2]\n"
-         "uav: {radius: 0.2, max_tether_length: 8.0}\n"
-         "tasks:\n"
-         "  - {name: inspect, affordance: reachability, point: [3.2, 1.5, 0.3], heading_deg: 180}\n"
-         "viewpoint_study:\n"
-         "  viewpoints: " +
-         study + "/viewpoints.csv\n  trials: " + study + "/trials.csv\n";
+// The pillar room with one task behind the pillar.
+std::string small_room() {
+  return tava::cli_test::pillar_room(
+      "small-room", "",
+      "  - {name: inspect, affordance: reachability, point: [3.2, 1.5, 0.3], heading_deg: 180}\n");
 }
 
 TEST_F(CliTest, PlanChoosesAViewpointAndASafePath) {
-  const std::string scenario =
-      write("room.yaml", small_room(kSource + "/data/viewpoint-study")).string();
+  const std::string scenario = write("room.yaml", small_room()).string();
   const CommandResult result = tava("plan --scenario " + scenario + " --task inspect");
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const nlohmann::json json = nlohmann::json::parse(result.out);
@@ -114,8 +113,7 @@ TEST_F(CliTest, PlanChoosesAViewpointAndASafePath) {
 }
 
 TEST_F(CliTest, PlanErrors) {
-  const std::string scenario =
-      write("room.yaml", small_room(kSource + "/data/viewpoint-study")).string();
+  const std::string scenario = write("room.yaml", small_room()).string();
   EXPECT_EQ(tava("plan --scenario " + scenario + " --task nothing").exit_code, 3);
   // A start inside the pillar: no safe plan.
   const CommandResult inside =

@@ -9,6 +9,10 @@
 #include "cli_common.hpp"
 #include "tava/core/error.hpp"
 
+namespace tava::cli {
+void add_risk_eval(CLI::App& risk_command, CommandList& commands);  // risk_eval.cpp
+}  // namespace tava::cli
+
 namespace {
 
 int exit_code(tava::ExitCode code) { return static_cast<int>(code); }
@@ -59,9 +63,13 @@ int main(int argc, char** argv) {
   tava::cli::add_viewpoints(app, commands);
   tava::cli::add_plan(app, commands);
   tava::cli::add_fly(app, commands);
+  tava::cli::add_assist(app, commands);
   CLI::App* tether = app.add_subcommand("tether", "plan the tether's contacts along a path");
   tether->require_subcommand(1);
   tava::cli::add_tether_contacts(*tether, commands);
+  CLI::App* risk = app.add_subcommand("risk", "evaluate the formal risk of a path");
+  risk->require_subcommand(1);
+  tava::cli::add_risk_eval(*risk, commands);
 
   try {
     app.parse(argc, argv);

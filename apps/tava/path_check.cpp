@@ -8,15 +8,12 @@
 #include <limits>
 
 #include "tava/core/error.hpp"
+#include "tava/core/point_text.hpp"
 #include "tava/map/distance_field.hpp"
 #include "tava/map/ray_cast.hpp"
 
 namespace tava::cli {
 namespace {
-
-std::string describe(const Vec3& p) {
-  return fmt::format("({:.3f}, {:.3f}, {:.3f})", p.x(), p.y(), p.z());
-}
 
 // The name of the occupied voxel nearest `point` (cube distance) within `reach` metres, for
 // messages about the inflated map: whatever made a voxel blocked lies within the UAV's radius
@@ -73,15 +70,16 @@ void check_path(const LoadedMap& loaded, const InflatedMask& inflated, const Pat
     const Vec3& waypoint = path.waypoints[index];
     const int line = path.lines[index];
     if (!grid.contains_point(waypoint)) {
-      throw InputError(source, line,
-                       fmt::format("waypoint {} lies outside the map {} to {}", describe(waypoint),
-                                   describe(grid.origin), describe(grid.max_corner())));
+      throw InputError(
+          source, line,
+          fmt::format("waypoint {} lies outside the map {} to {}", describe_point(waypoint),
+                      describe_point(grid.origin), describe_point(grid.max_corner())));
     }
     if (inflated.blocked[grid.index(*grid.voxel_containing(waypoint))] != 0) {
       throw InputError(
           source, line,
-          fmt::format("waypoint {} is within the UAV's radius ({} m) of {}", describe(waypoint),
-                      radius, nearest_object(map, waypoint, reach)));
+          fmt::format("waypoint {} is within the UAV's radius ({} m) of {}",
+                      describe_point(waypoint), radius, nearest_object(map, waypoint, reach)));
     }
     if (index == 0) {
       if (const LineOfSight takeoff = line_of_sight(map, reel, waypoint); !takeoff) {
@@ -89,8 +87,8 @@ void check_path(const LoadedMap& loaded, const InflatedMask& inflated, const Pat
             source, line,
             fmt::format("the reel {} does not see the first waypoint: the UAV takes off from "
                         "the reel straight to it, and '{}' is in the way at {}",
-                        describe(reel), map.object(takeoff.blocker.object).name,
-                        describe(takeoff.blocker.point)));
+                        describe_point(reel), map.object(takeoff.blocker.object).name,
+                        describe_point(takeoff.blocker.point)));
       }
       continue;
     }
@@ -100,9 +98,9 @@ void check_path(const LoadedMap& loaded, const InflatedMask& inflated, const Pat
           source, line,
           fmt::format("the straight flight from the previous waypoint (line {}) to {} passes "
                       "within the UAV's radius ({} m) of {} at {}",
-                      path.lines[index - 1], describe(waypoint), radius,
+                      path.lines[index - 1], describe_point(waypoint), radius,
                       nearest_object(map, flight.blocker.point, reach),
-                      describe(flight.blocker.point)));
+                      describe_point(flight.blocker.point)));
     }
   }
 }

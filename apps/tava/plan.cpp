@@ -7,6 +7,7 @@
 #include <chrono>
 
 #include "cli_common.hpp"
+#include "plan_baselines.hpp"
 #include "plan_pipeline.hpp"
 #include "task_views.hpp"
 #include "tava/core/angles.hpp"
@@ -19,8 +20,10 @@ struct PlanOptions {
   std::string task;
   std::string out;
   std::vector<double> start;
+  std::vector<double> viewpoint;  // empty: choose among the quality map's candidates
   std::size_t alternatives = 4;
   double discount = -1.0;
+  bool baselines = false;
 };
 
 int run_plan(const PlanOptions& options) {
@@ -34,9 +37,17 @@ int run_plan(const PlanOptions& options) {
   TaskPlannerConfig config;
   config.selection.alternatives = options.alternatives;
   config.selection.discount = options.discount;
-  const TaskViews views = setup.views_of(task);
+  const TaskViews views =
+      options.viewpoint.empty()
+          ? setup.views_of(task)
+          : setup.manual_view(
+                task, Vec3(options.viewpoint[0], options.viewpoint[1], options.viewpoint[2]),
+                "--viewpoint");
   const TaskPlan plan = setup.plan(start, views, config);
   nlohmann::json result = plan_json(loaded, setup, task, start, views, plan);
+  if (options.baselines) {
+    result["baselines"] = baselines_json(plan, plan_baselines(setup, plan, config.search));
+  }
   result["timings_ms"]["total"] = milliseconds_since(clock);
   write_json(result, options.out);
   spdlog::info(
@@ -64,6 +75,11 @@ void add_plan(CLI::App& app, CommandList& commands) {
                    "reel)")
       ->delimiter(',')
       ->expected(3);
+  command
+      ->add_option("--viewpoint", options->viewpoint,
+                   "fly to this viewpoint, x,y,z in metres, instead of choosing one")
+      ->delimiter(',')
+      ->expected(3);
   command->add_option("--alternatives", options->alternatives, "runners-up to report")
       ->check(CLI::Range(0, 100));
   command
@@ -71,6 +87,9 @@ void add_plan(CLI::App& app, CommandList& commands) {
                    "collect reward along the path with this discount in [0, 1] (default: "
                    "reward at the destination only)")
       ->check(CLI::Range(0.0, 1.0));
+  command->add_flag("--baselines", options->baselines,
+                    "also plan the shortest and the additive state-risk paths to the chosen "
+                    "viewpoint and value them by the same risk");
   commands.push_back({command, [options] { return run_plan(*options); }});
 }
 

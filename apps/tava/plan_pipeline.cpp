@@ -29,7 +29,8 @@ PlanningWorld PlanningSetup::world() const {
                        visibility_,
                        scenario.ugv.reel_position(),
                        scenario.uav.radius,
-                       scenario.uav.max_tether_length};
+                       scenario.uav.max_tether_length,
+                       model_.exposure_for_step(distance_.geometry.resolution)};
 }
 
 Vec3 PlanningSetup::default_start() const {
@@ -46,6 +47,35 @@ TaskViews PlanningSetup::views_of(const TaskSpec& task) const {
     throw InfeasibleError(
         fmt::format("no free voxel sees task '{}' from the study's distances", task.name));
   }
+  return views;
+}
+
+TaskViews PlanningSetup::manual_view(const TaskSpec& task, const Vec3& viewpoint,
+                                     const std::string& option) const {
+  const auto clock = std::chrono::steady_clock::now();
+  const GridGeometry& geometry = loaded_.map.geometry();
+  const std::optional<Index3> voxel = geometry.voxel_containing(viewpoint);
+  const std::string where = fmt::format("{} ({:.2f}, {:.2f}, {:.2f})", option, viewpoint.x(),
+                                        viewpoint.y(), viewpoint.z());
+  if (!voxel) {
+    throw InputError(loaded_.scenario.source, where + " lies outside the map");
+  }
+  if (inflated_.blocked[geometry.index(*voxel)] != 0) {
+    throw InputError(loaded_.scenario.source,
+                     fmt::format("{} lies within the UAV's radius ({} m) of an obstacle", where,
+                                 loaded_.scenario.uav.radius));
+  }
+  TaskViews views;
+  views.model = quality_model_for(loaded_.scenario, task);
+  views.quality = compute_quality_map(loaded_.map, inflated_, task.frame(), views.model);
+  ViewpointCandidate candidate;
+  candidate.voxel = *voxel;
+  candidate.position = geometry.center(*voxel);
+  candidate.reward = views.quality.reward.at(*voxel);
+  candidate.viewpoint_id = "manual";
+  candidate.distance_to_task = (candidate.position - task.point).norm();
+  views.quality.candidates = {candidate};
+  views.ms = milliseconds_since(clock);
   return views;
 }
 

@@ -29,6 +29,11 @@ class PlanningSetup {
   // The hover point above the reel where a flight starts after take-off.
   Vec3 default_start() const;
   TaskViews views_of(const TaskSpec& task) const;
+  // A manually specified viewpoint as the only candidate, rewarded as the quality map rewards
+  // its voxel (0 where the study gives none). InputError (exit 3) when it lies outside the map
+  // or within the UAV's radius of an obstacle; `option` names the flag in the message.
+  TaskViews manual_view(const TaskSpec& task, const Vec3& viewpoint,
+                        const std::string& option) const;
   // plan_task with the scenario's world and risk model.
   TaskPlan plan(const Vec3& start, const TaskViews& views, const TaskPlannerConfig& config) const;
 

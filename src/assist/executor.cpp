@@ -39,17 +39,24 @@ Executor::Executor(TetheredVehicle& vehicle, const ExecutorConfig& config)
     : vehicle_(vehicle), config_(config) {}
 
 ExecutionResult Executor::take_off(const ExecutionObserver& observer) {
+  return change_state([this] { vehicle_.take_off(); }, FlightState::kFlying, "take-off",
+                      "reach the hover point", config_.take_off_timeout, observer);
+}
+
+ExecutionResult Executor::change_state(const std::function<void()>& request, FlightState target,
+                                       const char* what, const char* goal, double timeout,
+                                       const ExecutionObserver& observer) {
   ExecutionResult result;
   Telemetry telemetry = vehicle_.wait_for_telemetry();
   result.start_time = telemetry.time;
-  vehicle_.take_off();
+  request();
   const FollowerStatus idle;
-  while (telemetry.state != FlightState::kFlying) {
+  while (telemetry.state != target) {
     if (telemetry.state == FlightState::kMotorsStopped ||
-        telemetry.time - result.start_time > config_.take_off_timeout) {
+        telemetry.time - result.start_time > timeout) {
       result.outcome = ExecutionOutcome::kNotFlying;
-      result.reason = fmt::format("take-off did not reach the hover point within {:.0f} s ({})",
-                                  config_.take_off_timeout, to_string(telemetry.state));
+      result.reason = fmt::format("{} did not {} within {:.0f} s ({})", what, goal, timeout,
+                                  to_string(telemetry.state));
       break;
     }
     telemetry = vehicle_.wait_for_telemetry();
@@ -95,6 +102,11 @@ ExecutionResult Executor::follow(const std::vector<PlannedWaypoint>& path, const
                                 status.estimate.x(), status.estimate.y(), status.estimate.z());
       command = FollowerCommand{};  // hold: never fly on a position that cannot be right
     }
+    if (config_.fault) {
+      if (std::string fault = config_.fault(telemetry, status); !fault.empty()) {
+        return stop(ExecutionOutcome::kAborted, std::move(fault));
+      }
+    }
     if (!hold_reason.empty()) {
       if (std::isnan(holding_since)) {
         holding_since = telemetry.time;
@@ -130,6 +142,30 @@ ExecutionResult Executor::follow(const std::vector<PlannedWaypoint>& path, const
     }
     telemetry = vehicle_.wait_for_telemetry();
   }
+}
+
+ExecutionResult Executor::hold(double seconds, const ExecutionObserver& observer) {
+  ExecutionResult result;
+  Telemetry telemetry = vehicle_.wait_for_telemetry();
+  result.start_time = telemetry.time;
+  const FollowerStatus idle;
+  while (telemetry.time - result.start_time < seconds) {
+    if (telemetry.state != FlightState::kFlying) {
+      result.outcome = ExecutionOutcome::kNotFlying;
+      result.reason = fmt::format("the vehicle is {}, not flying", to_string(telemetry.state));
+      break;
+    }
+    vehicle_.send(VehicleCommand{});
+    telemetry = vehicle_.wait_for_telemetry();
+    if (observer) observer(telemetry, idle);
+  }
+  result.end_time = telemetry.time;
+  return result;
+}
+
+ExecutionResult Executor::land(const ExecutionObserver& observer) {
+  return change_state([this] { vehicle_.land(); }, FlightState::kPerched, "landing",
+                      "reach the platform", config_.land_timeout, observer);
 }
 
 }  // namespace tava

@@ -17,7 +17,11 @@ RiskState locale_risk_state(const ScalarField& distance, const ScalarField& visi
 
 RiskStepCosts::RiskStepCosts(const RiskModel& model, const ScalarField& distance,
                              const ScalarField& visibility, double uav_radius)
-    : model_(model), distance_(distance), visibility_(visibility), uav_radius_(uav_radius) {
+    : model_(model),
+      distance_(distance),
+      visibility_(visibility),
+      uav_radius_(uav_radius),
+      exposure_(model.exposure_for_step(distance.geometry.resolution)) {
   if (distance.geometry.dims != visibility.geometry.dims ||
       distance.values.size() != visibility.values.size()) {
     throw std::invalid_argument("RiskStepCosts: the distance and visibility fields differ");
@@ -25,8 +29,9 @@ RiskStepCosts::RiskStepCosts(const RiskModel& model, const ScalarField& distance
 }
 
 double RiskStepCosts::locale_cost(std::size_t voxel) const {
-  const RiskState state = locale_risk_state(distance_, visibility_, uav_radius_,
-                                            distance_.geometry.voxel_of_index(voxel));
+  RiskState state = locale_risk_state(distance_, visibility_, uav_radius_,
+                                      distance_.geometry.voxel_of_index(voxel));
+  state.exposure = exposure_;
   return -model_.log_survival(std::span<const RiskState>(&state, 1), RiskCategory::kLocale);
 }
 
@@ -51,6 +56,7 @@ double RiskStepCosts::traverse_cost(const TetherState& tether) const {
   state.tether_length = tether.length;
   state.contact_count = static_cast<int>(tether.contacts);
   state.anchor_elevation = tether.anchor_elevation;
+  state.exposure = exposure_;
   return -model_.log_survival(std::span<const RiskState>(&state, 1), RiskCategory::kTraverse);
 }
 

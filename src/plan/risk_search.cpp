@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
-#include <queue>
+#include <cstddef>
 #include <stdexcept>
 
 #include "allowed_moves.hpp"
+#include "radix_heap.hpp"
 #include "tava/core/error.hpp"
 #include "tether_label.hpp"
 
@@ -16,6 +18,39 @@ namespace {
 
 constexpr int kComponents = kMoveCount + 1;  // one per incoming move, plus "started here"
 constexpr double kUnreached = std::numeric_limits<double>::infinity();
+constexpr auto kStartSlot = static_cast<std::size_t>(kNoMove);
+
+// The flat index change of each move on `geometry`'s grid.
+std::array<std::ptrdiff_t, kMoveCount> flat_steps(const GridGeometry& geometry) {
+  std::array<std::ptrdiff_t, kMoveCount> steps{};
+  for (int move = 0; move < kMoveCount; ++move) {
+    const Index3& offset = move_offsets()[static_cast<std::size_t>(move)];
+    steps[static_cast<std::size_t>(move)] =
+        (static_cast<std::ptrdiff_t>(offset.x()) * geometry.dims.y() + offset.y()) *
+            geometry.dims.z() +
+        offset.z();
+  }
+  return steps;
+}
+
+// The field's layout: the component of voxel v entered by move m (< kNoMove) lies at slot
+// (v - step(m)) * kComponents + m, beside the other components that voxel v - step(m)
+// relaxes; the start's component "started here" at v * kComponents + kNoMove.
+std::size_t slot_of(std::size_t voxel, std::size_t incoming,
+                    const std::array<std::ptrdiff_t, kMoveCount>& steps) {
+  if (incoming == kStartSlot) return voxel * kComponents + kStartSlot;
+  return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(voxel) - steps[incoming]) *
+             kComponents +
+         incoming;
+}
+
+// The voxel a slot's component lies in.
+std::size_t voxel_of_slot(std::size_t slot, const std::array<std::ptrdiff_t, kMoveCount>& steps) {
+  const std::size_t incoming = slot % kComponents;
+  const std::size_t from = slot / kComponents;
+  if (incoming == kStartSlot) return from;
+  return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(from) + steps[incoming]);
+}
 
 }  // namespace
 
@@ -54,59 +89,80 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
     }
   }
   const std::vector<std::uint32_t> allowed = plan_detail::allowed_moves(free);
-  const auto& offsets = move_offsets();
+  // An allowed move never leaves the grid, so its flat index change finds the neighbour.
+  const std::array<std::ptrdiff_t, kMoveCount> flat_step = flat_steps(geometry);
   const double max_cost = -std::log1p(-config.max_risk);
 
+  // Slots (see slot_of) put the components that one voxel's expansions relax side by side,
+  // so each expansion reads one short run of memory instead of 26 voxels' components.
+  // `open_targets` has bit m of a voxel set while the component it reaches by move m is not
+  // expanded yet: its expansions skip the closed ones without touching them.
+  const std::size_t component_count = voxel_count * kComponents;
   RiskField field;
   field.geometry_ = geometry;
   field.start_ = *start_voxel;
-  field.cost_.assign(voxel_count * kComponents, kUnreached);
-  field.parent_.assign(voxel_count * kComponents, 0);
-  field.anchor_.assign(voxel_count * kComponents, 0);
-  std::vector<std::uint8_t> closed(voxel_count * kComponents, 0);
-  plan_detail::TetherLabels labels(map, reel, config);
+  field.cost_.assign(component_count, kUnreached);
+  field.parent_.assign(component_count, 0);
+  field.anchor_.assign(component_count, 0);
+  std::vector<std::uint32_t> open_targets(allowed);
+  bool start_open = true;
+  plan_detail::TetherLabels labels(map, reel, config,
+                                   plan_detail::TetherLabels::kFactsPerVoxelGuess * voxel_count);
 
-  using Entry = std::pair<double, std::uint32_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  // Pops in (cost, component) order, as std::priority_queue over the pair did: ties between
+  // equal costs go to the smaller component, so the field does not depend on the heap.
+  plan_detail::RadixHeap open;
   const auto start_component = static_cast<std::uint32_t>(start_index * kComponents + kNoMove);
   const double start_cost =
       locale[start_index] + costs.traverse_cost(labels.tether_at(0, start_index));
   if (!(start_cost <= max_cost)) throw InfeasibleError("the start itself is too risky");
-  field.cost_[start_component] = start_cost;
-  field.parent_[start_component] = start_component;
-  open.emplace(start_cost, start_component);
+  const std::size_t start_slot = slot_of(start_index, kStartSlot, flat_step);
+  field.cost_[start_slot] = start_cost;
+  field.parent_[start_slot] = static_cast<std::uint32_t>(start_slot);
+  open.push(start_cost, start_component);
 
+  double* const slot_cost = field.cost_.data();
   while (!open.empty()) {
-    const auto [cost, component] = open.top();
-    open.pop();
-    if (closed[component] != 0) continue;
-    closed[component] = 1;
-    ++field.expanded_;
+    const plan_detail::RadixHeap::Entry top = open.pop();
+    const double cost = top.cost;
+    const std::uint32_t component = top.component;
     const std::size_t voxel = component / kComponents;
     const auto incoming = static_cast<std::size_t>(component % kComponents);
-    const std::uint32_t node = field.anchor_[component];
-    const Index3 here = geometry.voxel_of_index(voxel);
-    const std::uint32_t moves = allowed[voxel];
-    for (int move = 0; move < kMoveCount; ++move) {
-      if (((moves >> static_cast<unsigned>(move)) & 1U) == 0) continue;
-      const std::size_t next = geometry.index(here + offsets[static_cast<std::size_t>(move)]);
-      const auto next_component = static_cast<std::uint32_t>(next * kComponents + move);
-      if (closed[next_component] != 0) continue;
+    const std::size_t slot = slot_of(voxel, incoming, flat_step);
+    if (incoming == kStartSlot) {
+      if (!start_open) continue;
+      start_open = false;
+    } else {
+      std::uint32_t& targets = open_targets[slot / kComponents];
+      const std::uint32_t bit = 1U << static_cast<unsigned>(incoming);
+      if ((targets & bit) == 0) continue;  // expanded already: a stale entry
+      targets &= ~bit;
+    }
+    ++field.expanded_;
+    const std::uint32_t node = top.payload;  // field.anchor_[slot], without the memory access
+    const std::array<double, kMoveCount>& action_after = action[incoming];
+    const std::size_t first_target = voxel * kComponents;
+    for (std::uint32_t moves = open_targets[voxel]; moves != 0; moves &= moves - 1) {
+      const auto move = static_cast<std::size_t>(std::countr_zero(moves));
+      const auto next =
+          static_cast<std::size_t>(static_cast<std::ptrdiff_t>(voxel) + flat_step[move]);
+      double& target_cost = slot_cost[first_target + move];
       // Traverse terms are >= 0: skip the label work when even without them it is no better.
-      const double bound = cost + action[incoming][static_cast<std::size_t>(move)] + locale[next];
-      if (!(bound < field.cost_[next_component]) || bound > max_cost) continue;
-      TetherState tether;
-      const std::optional<std::uint32_t> next_node = labels.step(node, voxel, next, tether);
-      if (!next_node) continue;
-      const double total = bound + costs.traverse_cost(tether);
-      if (total < field.cost_[next_component] && total <= max_cost) {
-        field.cost_[next_component] = total;
-        field.parent_[next_component] = component;
-        field.anchor_[next_component] = *next_node;
-        open.emplace(total, next_component);
+      const double bound = cost + action_after[move] + locale[next];
+      if (!(bound < target_cost) || bound > max_cost) continue;
+      const plan_detail::TetherLabels::Outcome& step =
+          labels.cached_step(node, voxel, next, static_cast<int>(move), costs);
+      if (step.node == plan_detail::TetherLabels::kRejected) continue;
+      const double total = bound + step.traverse;
+      if (total < target_cost && total <= max_cost) {
+        target_cost = total;
+        field.parent_[first_target + move] = static_cast<std::uint32_t>(slot);
+        field.anchor_[first_target + move] = step.node;
+        open.push(total, static_cast<std::uint32_t>(next * kComponents + move), step.node);
       }
     }
   }
+
   field.anchors_ = labels.release_nodes();
   return field;
 }
@@ -117,52 +173,68 @@ RiskField compute_risk_field(const VoxelMap& map, const InflatedMask& free, cons
   return RiskSearch::run(map, free, reel, start, costs, config);
 }
 
+namespace {
+
+// The slot of voxel `voxel`'s component entered by `incoming`, or nothing when that move
+// would come from outside the grid.
+std::optional<std::size_t> component_slot(const GridGeometry& geometry, const Index3& voxel,
+                                          int incoming) {
+  if (incoming == kNoMove) return geometry.index(voxel) * kComponents + kStartSlot;
+  const Index3 from = voxel - move_offsets()[static_cast<std::size_t>(incoming)];
+  if (!geometry.contains(from)) return std::nullopt;
+  return geometry.index(from) * kComponents + static_cast<std::size_t>(incoming);
+}
+
+// The slot of the voxel's least-cost component (the first of equal ones by incoming move),
+// or nothing when none is reached.
+std::optional<std::size_t> best_slot(const GridGeometry& geometry, const std::vector<double>& cost,
+                                     const Index3& voxel) {
+  std::optional<std::size_t> best;
+  for (int incoming = 0; incoming < kComponents; ++incoming) {
+    const std::optional<std::size_t> slot = component_slot(geometry, voxel, incoming);
+    if (slot && (!best || cost[*slot] < cost[*best])) best = slot;
+  }
+  if (!best || cost[*best] == kUnreached) return std::nullopt;
+  return best;
+}
+
+}  // namespace
+
 std::optional<double> RiskField::risk_at(const Index3& voxel) const {
   if (!geometry_.contains(voxel)) return std::nullopt;
-  const std::size_t base = geometry_.index(voxel) * kComponents;
-  double best = kUnreached;
-  for (int n = 0; n < kComponents; ++n) best = std::min(best, cost_[base + n]);
-  if (best == kUnreached) return std::nullopt;
-  return -std::expm1(-best);
+  const std::optional<std::size_t> best = best_slot(geometry_, cost_, voxel);
+  if (!best) return std::nullopt;
+  return -std::expm1(-cost_[*best]);
 }
 
 std::size_t RiskField::reached_voxel_count() const {
   std::size_t reached = 0;
-  for (std::size_t base = 0; base < cost_.size(); base += kComponents) {
-    for (int n = 0; n < kComponents; ++n) {
-      if (cost_[base + n] != kUnreached) {
-        ++reached;
-        break;
-      }
-    }
+  for (std::size_t index = 0; index < geometry_.voxel_count(); ++index) {
+    if (best_slot(geometry_, cost_, geometry_.voxel_of_index(index))) ++reached;
   }
   return reached;
 }
 
 std::vector<FieldState> RiskField::path_to(const Index3& voxel) const {
   if (!geometry_.contains(voxel)) return {};
-  const std::size_t base = geometry_.index(voxel) * kComponents;
-  std::size_t best = base;
-  for (int n = 1; n < kComponents; ++n) {
-    if (cost_[base + n] < cost_[best]) best = base + n;
-  }
-  if (cost_[best] == kUnreached) return {};
+  const std::optional<std::size_t> best = best_slot(geometry_, cost_, voxel);
+  if (!best) return {};
+  const std::array<std::ptrdiff_t, kMoveCount> steps = flat_steps(geometry_);
   std::vector<FieldState> states;
-  auto component = static_cast<std::uint32_t>(best);
+  std::size_t slot = *best;
   while (true) {
-    const std::size_t index = component / kComponents;
     FieldState state;
-    state.voxel = geometry_.voxel_of_index(index);
+    state.voxel = geometry_.voxel_of_index(voxel_of_slot(slot, steps));
     state.position = geometry_.center(state.voxel);
-    state.incoming_move = static_cast<int>(component % kComponents);
-    state.risk = -std::expm1(-cost_[component]);
-    const AnchorNode& anchor = anchors_[anchor_[component]];
+    state.incoming_move = static_cast<int>(slot % kComponents);
+    state.risk = -std::expm1(-cost_[slot]);
+    const AnchorNode& anchor = anchors_[anchor_[slot]];
     const TetherCoordinates free = to_tether(state.position - anchor.point);
     state.tether = {anchor.static_length + free.length, anchor.contacts, free.elevation};
     state.anchor = anchor.point;
     states.push_back(state);
-    if (parent_[component] == component) break;
-    component = parent_[component];
+    if (parent_[slot] == slot) break;
+    slot = parent_[slot];
   }
   return {states.rbegin(), states.rend()};
 }

@@ -3,19 +3,17 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
+#include <stdexcept>
 
 #include "tava/core/error.hpp"
+#include "tava/core/stopwatch.hpp"
 #include "tava/map/ray_cast.hpp"
 #include "tava/plan/risk_costs.hpp"
 
 namespace tava {
 
 namespace {
-
-double milliseconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
 
 std::vector<Vec3> positions_of(const std::vector<FieldState>& path) {
   std::vector<Vec3> positions;
@@ -37,6 +35,7 @@ std::vector<RiskState> risk_states_of(const PlanningWorld& world, const ContactP
     state.tether_length = waypoint.static_length + waypoint.effective_length;
     state.contact_count = static_cast<int>(waypoint.contact_count());
     state.anchor_elevation = to_tether(waypoint.position - waypoint.active().point).elevation;
+    state.exposure = world.state_exposure;
     states.push_back(state);
   }
   return states;
@@ -79,6 +78,13 @@ void validate_plan(const PlanningWorld& world, const ContactPlan& plan) {
 TaskPlan plan_task(const PlanningWorld& world, const RiskModel& model, const Vec3& start,
                    const std::vector<ViewpointCandidate>& candidates, const ScalarField& reward,
                    const TaskPlannerConfig& config) {
+  const double exposure = model.exposure_for_step(world.distance.geometry.resolution);
+  if (std::abs(world.state_exposure - exposure) > 1e-12 * exposure) {
+    throw std::invalid_argument(
+        fmt::format("plan_task: the world's state exposure {} is not the risk model's {} for "
+                    "this grid",
+                    world.state_exposure, exposure));
+  }
   RiskSearchConfig search = config.search;
   search.contacts.max_tether_length =
       std::min(search.contacts.max_tether_length, world.max_tether_length);

@@ -1,51 +1,94 @@
 #include "tether_label.hpp"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 #include "tava/core/tether_coordinates.hpp"
 #include "tava/map/ray_cast.hpp"
 
 namespace tava::plan_detail {
 
-std::size_t TetherLabels::AnchorKeyHash::operator()(const AnchorKey& key) const {
-  std::size_t hash = key.below;
-  for (const std::int64_t part : {key.x, key.y, key.z}) {
-    hash ^= std::hash<std::int64_t>{}(part) + 0x9e3779b97f4a7c15ULL + (hash << 6) + (hash >> 2);
-  }
-  return hash;
-}
-
-TetherLabels::TetherLabels(const VoxelMap& map, const Vec3& reel, const RiskSearchConfig& config)
+TetherLabels::TetherLabels(const VoxelMap& map, const Vec3& reel, const RiskSearchConfig& config,
+                           std::size_t expected_facts)
     : map_(map),
       config_(config),
       // The same margin as plan_contacts, so the search and the planned path agree on relaxing.
       triangle_margin_(config.contacts.relax_margin),
-      reel_sight_(map.geometry().voxel_count(), -1) {
+      table_(std::bit_ceil(std::clamp(2 * expected_facts, kMinTableSize, kMaxInitialTableSize))) {
+  if (map.geometry().voxel_count() > std::numeric_limits<std::uint32_t>::max()) {
+    throw std::invalid_argument("TetherLabels: the grid has too many voxels");
+  }
   nodes_.push_back(AnchorNode{reel, kFreeSpace, 0, 0, 0.0});
 }
 
-bool TetherLabels::sees(std::uint32_t node, std::size_t voxel) {
-  const auto look = [&] {
-    return line_of_sight(map_, nodes_[node].point,
-                         map_.geometry().center(map_.geometry().voxel_of_index(voxel)))
-        .clear;
-  };
-  if (node == 0) {
-    std::int8_t& cached = reel_sight_[voxel];
-    if (cached < 0) cached = look() ? 1 : 0;
-    return cached == 1;
+Vec3 TetherLabels::center(std::size_t voxel) const {
+  return map_.geometry().center(map_.geometry().voxel_of_index(voxel));
+}
+
+std::size_t TetherLabels::slot_of(std::uint64_t key, std::size_t mask) {
+  return static_cast<std::size_t>((key * kHashMultiplier) >> 32U) & mask;
+}
+
+std::uint32_t TetherLabels::fact(std::uint32_t node, std::size_t voxel) {
+  const std::uint64_t key = (static_cast<std::uint64_t>(node) << 32U) | voxel;
+  const std::size_t mask = table_.size() - 1;
+  for (std::size_t at = slot_of(key, mask);; at = (at + 1) & mask) {
+    Slot& slot = table_[at];
+    if (slot.key == key) return slot.fact;
+    if (slot.key != kEmptyKey) continue;
+    const auto added = static_cast<std::uint32_t>(facts_.size());
+    facts_.push_back(Fact{});
+    facts_.back().node = node;
+    slot = {key, added};
+    if (2 * facts_.size() > table_.size()) grow_table();
+    return added;
   }
-  const std::uint64_t key = (static_cast<std::uint64_t>(node) << 40U) | voxel;
-  const auto found = sight_.find(key);
-  if (found != sight_.end()) return found->second;
-  const bool seen = look();
-  sight_.emplace(key, seen);
-  return seen;
+}
+
+void TetherLabels::grow_table() {
+  std::vector<Slot> old(2 * table_.size());
+  old.swap(table_);
+  const std::size_t mask = table_.size() - 1;
+  for (const Slot& slot : old) {
+    if (slot.key == kEmptyKey) continue;
+    std::size_t at = slot_of(slot.key, mask);
+    while (table_[at].key != kEmptyKey) at = (at + 1) & mask;
+    table_[at] = slot;
+  }
+}
+
+bool TetherLabels::sees(std::uint32_t node, std::size_t voxel) {
+  const std::uint32_t at = fact(node, voxel);
+  if (facts_[at].sight < 0) {
+    facts_[at].sight = line_of_sight(map_, nodes_[node].point, center(voxel)).clear ? 1 : 0;
+  }
+  return facts_[at].sight == 1;
+}
+
+bool TetherLabels::relaxes(std::uint32_t node, std::size_t voxel) {
+  const std::uint32_t at = fact(node, voxel);
+  if (facts_[at].relax < 0) {
+    const std::uint32_t below = nodes_[node].below;
+    const bool relaxed =
+        sees(below, voxel) && !obstacle_in_triangle(map_, nodes_[below].point, nodes_[node].point,
+                                                    center(voxel), triangle_margin_);
+    facts_[at].relax = relaxed ? 1 : 0;  // `at` stays valid: indices survive growth
+  }
+  return facts_[at].relax == 1;
+}
+
+std::uint32_t TetherLabels::relax_all(std::uint32_t node, std::size_t voxel) {
+  while (nodes_[node].contacts > 0 && relaxes(node, voxel)) node = nodes_[node].below;
+  return node;
 }
 
 std::uint32_t TetherLabels::intern(const Vec3& point, ObjectId object, std::uint32_t below) {
-  const AnchorKey key{below, std::llround(point.x() * 1e4), std::llround(point.y() * 1e4),
-                      std::llround(point.z() * 1e4)};
+  const std::array<std::int64_t, 4> key = {below, std::llround(point.x() * 1e4),
+                                           std::llround(point.y() * 1e4),
+                                           std::llround(point.z() * 1e4)};
   const auto found = interned_.find(key);
   if (found != interned_.end()) return found->second;
   const AnchorNode& under = nodes_[below];
@@ -56,18 +99,18 @@ std::uint32_t TetherLabels::intern(const Vec3& point, ObjectId object, std::uint
   return id;
 }
 
-bool TetherLabels::relaxes(std::uint32_t node, std::size_t voxel) {
-  const std::uint64_t key = (static_cast<std::uint64_t>(node) << 40U) | voxel;
-  const auto found = relax_.find(key);
-  if (found != relax_.end()) return found->second;
-  const std::uint32_t below = nodes_[node].below;
-  const GridGeometry& geometry = map_.geometry();
-  const bool relaxed =
-      sees(below, voxel) &&
-      !obstacle_in_triangle(map_, nodes_[below].point, nodes_[node].point,
-                            geometry.center(geometry.voxel_of_index(voxel)), triangle_margin_);
-  relax_.emplace(key, relaxed);
-  return relaxed;
+std::optional<std::uint32_t> TetherLabels::wrap(std::uint32_t node, std::size_t from,
+                                                std::size_t to) {
+  const GrazingContact contact =
+      find_grazing_contact(map_, nodes_[node].point, center(from), center(to),
+                           config_.contacts.graze_tolerance, config_.contacts.contact_offset);
+  if (contact.object == kFreeSpace || !map_.object(contact.object).tether_contact_allowed ||
+      static_cast<int>(nodes_[node].contacts) + 1 > config_.contacts.max_contacts) {
+    return std::nullopt;
+  }
+  const std::uint32_t wrapped = intern(contact.point, contact.object, node);
+  if (!sees(wrapped, to)) return std::nullopt;  // a second wrap within one step
+  return wrapped;
 }
 
 std::optional<std::uint32_t> TetherLabels::step(std::uint32_t node, std::size_t from,
@@ -76,34 +119,58 @@ std::optional<std::uint32_t> TetherLabels::step(std::uint32_t node, std::size_t 
     tether = tether_at(node, to);
     return node;
   }
-  const GridGeometry& geometry = map_.geometry();
-  const Vec3 target = geometry.center(geometry.voxel_of_index(to));
   // Relax: the anchor below sees the new state and nothing is wrapped in between.
-  while (nodes_[node].contacts > 0 && relaxes(node, to)) node = nodes_[node].below;
+  node = relax_all(node, to);
   // Wrap: the free segment lost sight of the new state.
   if (!sees(node, to)) {
-    const Vec3 source = geometry.center(geometry.voxel_of_index(from));
-    const GrazingContact contact =
-        find_grazing_contact(map_, nodes_[node].point, source, target,
-                             config_.contacts.graze_tolerance, config_.contacts.contact_offset);
-    if (contact.object == kFreeSpace || !map_.object(contact.object).tether_contact_allowed ||
-        static_cast<int>(nodes_[node].contacts) + 1 > config_.contacts.max_contacts) {
-      return std::nullopt;
-    }
-    const std::uint32_t wrapped = intern(contact.point, contact.object, node);
-    if (!sees(wrapped, to)) return std::nullopt;  // a second wrap within one step
-    node = wrapped;
+    const std::optional<std::uint32_t> wrapped = wrap(node, from, to);
+    if (!wrapped) return std::nullopt;
+    node = *wrapped;
   }
   tether = tether_at(node, to);
   if (tether.length > config_.contacts.max_tether_length) return std::nullopt;
   return node;
 }
 
+TetherLabels::Outcome TetherLabels::finish(std::uint32_t node, std::size_t voxel,
+                                           const StepCostModel& costs) const {
+  const TetherState tether = tether_at(node, voxel);
+  if (config_.traverse_aware && tether.length > config_.contacts.max_tether_length) return {};
+  return {node, costs.traverse_cost(tether)};
+}
+
+const TetherLabels::Outcome& TetherLabels::cached_step(std::uint32_t node, std::size_t from,
+                                                       std::size_t to, int move,
+                                                       const StepCostModel& costs) {
+  const std::uint32_t at = fact(node, to);
+  if (facts_[at].outcome.node == kUncomputed) {
+    if (!config_.traverse_aware) {
+      facts_[at].outcome = finish(node, to, costs);
+    } else {
+      const std::uint32_t relaxed = relax_all(node, to);
+      if (sees(relaxed, to)) {
+        facts_[at].outcome = finish(relaxed, to, costs);
+      } else {
+        facts_[at].outcome.node = kWraps;
+        facts_[at].relaxed = relaxed;
+        facts_[at].wrap_block = static_cast<std::uint32_t>(wrap_outcomes_.size() / kMoveCount);
+        wrap_outcomes_.resize(wrap_outcomes_.size() + kMoveCount, Outcome{kUncomputed, 0.0});
+      }
+    }
+  }
+  if (facts_[at].outcome.node != kWraps) return facts_[at].outcome;
+  const std::size_t slot =
+      static_cast<std::size_t>(facts_[at].wrap_block) * kMoveCount + static_cast<std::size_t>(move);
+  if (wrap_outcomes_[slot].node == kUncomputed) {
+    const std::optional<std::uint32_t> wrapped = wrap(facts_[at].relaxed, from, to);
+    wrap_outcomes_[slot] = wrapped ? finish(*wrapped, to, costs) : Outcome{};
+  }
+  return wrap_outcomes_[slot];
+}
+
 TetherState TetherLabels::tether_at(std::uint32_t node, std::size_t voxel) const {
-  const GridGeometry& geometry = map_.geometry();
   const AnchorNode& anchor = nodes_[node];
-  const TetherCoordinates free =
-      to_tether(geometry.center(geometry.voxel_of_index(voxel)) - anchor.point);
+  const TetherCoordinates free = to_tether(center(voxel) - anchor.point);
   return {anchor.static_length + free.length, anchor.contacts, free.elevation};
 }
 

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <stdexcept>
 
+#include "render/picture_helpers.hpp"
 #include "tava/render/svg.hpp"
 
 namespace tava {
@@ -36,55 +36,18 @@ class TopDownProjection {
   double scale_;
 };
 
-Rgb shade(const Rgb& colour, double factor) {
-  Rgb shaded;
-  for (std::size_t c = 0; c < 3; ++c) {
-    shaded[c] = static_cast<std::uint8_t>(std::clamp(colour[c] * factor, 0.0, 255.0));
-  }
-  return shaded;
-}
-
-// Draws a grid of cells row by row, merging runs of equal colour into one rectangle so the
-// picture stays small. `colour_of(i, j)` returns nothing for a cell left white.
-void draw_cells(SvgDocument& svg, const GridGeometry& geometry, const TopDownProjection& projection,
-                const std::function<std::optional<Rgb>(int, int)>& colour_of) {
-  const double cell = geometry.resolution;
-  for (int j = 0; j < geometry.dims.y(); ++j) {
-    int run_start = 0;
-    std::optional<Rgb> run_colour = colour_of(0, j);
-    for (int i = 1; i <= geometry.dims.x(); ++i) {
-      const std::optional<Rgb> colour =
-          i < geometry.dims.x() ? colour_of(i, j) : std::optional<Rgb>();
-      if (i < geometry.dims.x() && colour == run_colour) continue;
-      if (run_colour) {
-        const double x0 = geometry.origin.x() + run_start * cell;
-        const double y1 = geometry.origin.y() + (j + 1) * cell;
-        // A hair of overlap hides anti-aliasing seams between neighbouring runs.
-        svg.rect(projection.px(x0), projection.py(y1),
-                 (i - run_start) * cell * projection.scale() + 0.3, cell * projection.scale() + 0.3,
-                 to_hex(*run_colour));
-      }
-      run_start = i;
-      run_colour = colour;
-    }
-  }
+// The map's cells on the page, column i at world x, row j at world y.
+detail::CellRaster cell_raster(const GridGeometry& geometry, const TopDownProjection& projection) {
+  return {projection.px(geometry.origin.x()), projection.py(geometry.max_corner().y()),
+          geometry.resolution * projection.scale(), geometry.dims.x(), geometry.dims.y()};
 }
 
 // A scale bar of a round length near a fifth of the map's width.
 void draw_scale_bar(SvgDocument& svg, const GridGeometry& geometry,
                     const TopDownProjection& projection) {
-  const double width = geometry.max_corner().x() - geometry.origin.x();
-  const double target = width / 5.0;
-  const double magnitude = std::pow(10.0, std::floor(std::log10(target)));
-  double length = magnitude;
-  for (const double step : {2.0, 5.0, 10.0}) {
-    if (magnitude * step <= target) length = magnitude * step;
-  }
-  const double x = projection.px(geometry.origin.x());
-  const double y = projection.py(geometry.origin.y()) + 22.0;
-  const double pixels = length * projection.scale();
-  svg.rect(x, y, pixels, 6.0, "black");
-  svg.text(x + pixels + 6.0, y + 7.0, fmt::format("{:g} m", length), 12.0);
+  detail::draw_scale_bar(svg, projection.px(geometry.origin.x()),
+                         projection.py(geometry.origin.y()) + 22.0,
+                         geometry.max_corner().x() - geometry.origin.x(), projection.scale());
 }
 
 void draw_markers(SvgDocument& svg, const MapMarkers& markers,
@@ -125,12 +88,6 @@ std::string picture_title(const MapPictureConfig& config, const std::string& suf
   return config.title.empty() ? suffix : config.title + " — " + suffix;
 }
 
-void draw_legend_entry(SvgDocument& svg, double x, double y, const std::string& fill,
-                       const std::string& label) {
-  svg.rect(x, y - 10.0, 14.0, 14.0, fill, R"(stroke="black" stroke-width="0.5")");
-  svg.text(x + 20.0, y + 1.0, label, 12.0);
-}
-
 }  // namespace
 
 Rgb viridis(double t) {
@@ -168,15 +125,16 @@ std::string render_map_top_down(const VoxelMap& map, const MapMarkers& markers,
   // Column tops: the highest occupied voxel of each (i, j), drawn in its object's colour,
   // lighter the higher it stands.
   const double z_span = std::max(geometry.dims.z() - 1, 1);
-  draw_cells(svg, geometry, projection, [&](int i, int j) -> std::optional<Rgb> {
-    for (int k = geometry.dims.z() - 1; k >= 0; --k) {
-      const ObjectId id = map.object_at(Index3(i, j, k));
-      if (id != kFreeSpace) {
-        return shade(map.object(id).colour, 0.7 + 0.5 * k / z_span);
-      }
-    }
-    return std::nullopt;
-  });
+  detail::draw_cell_runs(svg, cell_raster(geometry, projection),
+                         [&](int i, int j) -> std::optional<Rgb> {
+                           for (int k = geometry.dims.z() - 1; k >= 0; --k) {
+                             const ObjectId id = map.object_at(Index3(i, j, k));
+                             if (id != kFreeSpace) {
+                               return detail::shade(map.object(id).colour, 0.7 + 0.5 * k / z_span);
+                             }
+                           }
+                           return std::nullopt;
+                         });
   svg.rect(projection.px(geometry.origin.x()), projection.py(geometry.max_corner().y()),
            config.width_pixels, map_height, "none", R"(stroke="black" stroke-width="1")");
   draw_markers(svg, markers, projection);
@@ -188,8 +146,8 @@ std::string render_map_top_down(const VoxelMap& map, const MapMarkers& markers,
   svg.text(legend_x, y, "objects (* tether may touch)", 13.0, R"(font-weight="bold")");
   y += 22.0;
   for (const MapObject& object : map.objects()) {
-    draw_legend_entry(svg, legend_x, y, to_hex(object.colour),
-                      object.name + (object.tether_contact_allowed ? " *" : ""));
+    detail::draw_legend_entry(svg, legend_x, y, to_hex(object.colour),
+                              object.name + (object.tether_contact_allowed ? " *" : ""));
     y += 20.0;
   }
   y += 16.0;
@@ -199,7 +157,8 @@ std::string render_map_top_down(const VoxelMap& map, const MapMarkers& markers,
   constexpr int kKeySteps = 5;
   for (int step = 0; step < kKeySteps; ++step) {
     const double fraction = static_cast<double>(step) / (kKeySteps - 1);
-    svg.rect(legend_x + step * 28.0, y, 28.0, 14.0, to_hex(shade(grey, 0.7 + 0.5 * fraction)));
+    svg.rect(legend_x + step * 28.0, y, 28.0, 14.0,
+             to_hex(detail::shade(grey, 0.7 + 0.5 * fraction)));
   }
   svg.text(legend_x, y + 30.0, fmt::format("{:.1f} m", geometry.origin.z()), 11.0);
   svg.text(legend_x + kKeySteps * 28.0, y + 30.0,
@@ -252,11 +211,12 @@ std::string render_field_slice(const VoxelMap& map, const ScalarField& field, do
   svg.text(kMargin, kMargin + 8.0,
            picture_title(config, fmt::format("{} at z = {:.2f} m", field_label, slice_z)), 18.0,
            R"(font-weight="bold")");
-  draw_cells(svg, geometry, projection, [&](int i, int j) -> std::optional<Rgb> {
-    const Index3 voxel(i, j, k);
-    if (map.occupied(voxel)) return Rgb{40, 40, 40};
-    return viridis((field.at(voxel) - low) / span);
-  });
+  detail::draw_cell_runs(svg, cell_raster(geometry, projection),
+                         [&](int i, int j) -> std::optional<Rgb> {
+                           const Index3 voxel(i, j, k);
+                           if (map.occupied(voxel)) return Rgb{40, 40, 40};
+                           return viridis((field.at(voxel) - low) / span);
+                         });
   svg.rect(projection.px(geometry.origin.x()), projection.py(geometry.max_corner().y()),
            config.width_pixels, map_height, "none", R"(stroke="black" stroke-width="1")");
   draw_markers(svg, markers, projection);
@@ -275,7 +235,7 @@ std::string render_field_slice(const VoxelMap& map, const ScalarField& field, do
   }
   svg.text(bar_x + 30.0, bar_top + 10.0, fmt::format("{:.2f}", high), 12.0);
   svg.text(bar_x + 30.0, bar_top + kBarHeight, fmt::format("{:.2f}", low), 12.0);
-  draw_legend_entry(svg, bar_x, bar_top + kBarHeight + 30.0, "#282828", "obstacle");
+  detail::draw_legend_entry(svg, bar_x, bar_top + kBarHeight + 30.0, "#282828", "obstacle");
   return svg.str();
 }
 

@@ -114,7 +114,20 @@ double RiskElement::probability(std::span<const RiskState> prefix) const {
   if (std::isnan(value)) {
     throw std::invalid_argument("risk element '" + name_ + "': the quantity is NaN");
   }
-  return mapping_(value);
+  const double risk = mapping_(value);
+  if (category_ == RiskCategory::kAction) {
+    return risk;
+  }
+  const double exposure = prefix.back().exposure;
+  if (!(exposure > 0.0 && std::isfinite(exposure))) {
+    throw std::invalid_argument("risk element '" + name_ +
+                                "': the state's exposure must be finite and positive");
+  }
+  if (exposure == 1.0 || risk == 0.0 || risk == 1.0) {
+    return risk;  // compounding cannot change these
+  }
+  // 1 − (1 − r)^exposure, accurate for small r.
+  return -std::expm1(exposure * std::log1p(-risk));
 }
 
 std::string_view element_name(RiskElementKind kind) { return info(kind).name; }

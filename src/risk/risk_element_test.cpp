@@ -202,6 +202,46 @@ TEST(RiskElement, RefusesEmptyPrefixesAndNaN) {
   }
 }
 
+TEST(RiskElement, ExposureCompoundsLocaleAndTraverseRisksOnly) {
+  // Four states of a 0.1 m grid stand for one calibrated 0.4 m state: their risks compound
+  // to the calibrated one, 1 - (1 - r_quarter)^4 = r.
+  std::vector<RiskState> state(1);
+  state[0].clearance = 0.3;
+  state[0].tether_length = 3.0;
+  state[0].contact_count = 1;
+  for (const RiskElementKind kind :
+       {RiskElementKind::kObstacleDistance, RiskElementKind::kTetherLength,
+        RiskElementKind::kContactCount}) {
+    const auto element = default_element(kind);
+    state[0].exposure = 1.0;
+    const double calibrated = element->probability(state);
+    ASSERT_GT(calibrated, 0.0) << element->name();
+    state[0].exposure = 0.25;
+    const double quarter = element->probability(state);
+    EXPECT_LT(quarter, calibrated) << element->name();
+    EXPECT_NEAR(1.0 - std::pow(1.0 - quarter, 4.0), calibrated, 1e-15) << element->name();
+  }
+  // Action elements already scale with the step: exposure leaves them alone.
+  const auto length = default_element(RiskElementKind::kActionLength);
+  std::vector<RiskState> step = path_through({Vec3(0, 0, 0), Vec3(1, 0, 0)});
+  const double before = length->probability(step);
+  step[1].exposure = 0.25;
+  EXPECT_EQ(length->probability(step), before);
+  // A certain failure stays certain; a bad exposure is refused, naming the element.
+  state[0].contact_count = 2;
+  state[0].exposure = 0.25;
+  EXPECT_EQ(
+      make_risk_element(RiskElementKind::kContactCount, ProportionalMapping::through(0.5, 1.0))
+          ->probability(state),
+      1.0);
+  for (const double bad : {0.0, -1.0, std::numeric_limits<double>::infinity(), std::nan("")}) {
+    state[0].exposure = bad;
+    EXPECT_THROW(default_element(RiskElementKind::kTetherLength)->probability(state),
+                 std::invalid_argument)
+        << bad;
+  }
+}
+
 TEST(RiskElement, TrailingWindowGivesTheSameProbability) {
   // A planner passes only the last history() states; the answer must not change.
   Rng rng = make_rng(11);

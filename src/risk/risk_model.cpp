@@ -32,6 +32,12 @@ auto& entry_of(Config& config, RiskElementKind kind) {
   throw std::invalid_argument("RiskConfig::element: not a RiskElementKind");
 }
 
+void require_calibration_step(double step) {
+  if (!(step > 0.0 && std::isfinite(step))) {
+    throw std::invalid_argument("RiskModel: the calibration step must be finite and positive");
+  }
+}
+
 }  // namespace
 
 ElementConfig& RiskConfig::element(RiskElementKind kind) { return entry_of(*this, kind); }
@@ -40,7 +46,8 @@ const ElementConfig& RiskConfig::element(RiskElementKind kind) const {
   return entry_of(*this, kind);
 }
 
-RiskModel::RiskModel(const RiskConfig& config) {
+RiskModel::RiskModel(const RiskConfig& config) : calibration_step_(config.calibration_step) {
+  require_calibration_step(calibration_step_);
   for (std::size_t i = 0; i < kRiskElementKindCount; ++i) {
     const auto kind = static_cast<RiskElementKind>(i);
     const ElementConfig& entry = config.element(kind);
@@ -51,8 +58,9 @@ RiskModel::RiskModel(const RiskConfig& config) {
   index_categories();
 }
 
-RiskModel::RiskModel(std::vector<std::unique_ptr<RiskElement>> elements)
-    : elements_(std::move(elements)) {
+RiskModel::RiskModel(std::vector<std::unique_ptr<RiskElement>> elements, double calibration_step)
+    : elements_(std::move(elements)), calibration_step_(calibration_step) {
+  require_calibration_step(calibration_step_);
   if (std::any_of(elements_.begin(), elements_.end(), [](const auto& e) { return !e; })) {
     throw std::invalid_argument("RiskModel: an element is null");
   }

@@ -153,8 +153,11 @@ void read_element(const YamlReader& entry, RiskElementKind kind, ElementConfig& 
 }  // namespace
 
 RiskConfig read_risk_config(const YamlReader& node) {
-  node.expect_keys({"elements"});
+  node.expect_keys({"calibration_step", "elements"});
   RiskConfig config;
+  if (const std::optional<YamlReader> step = node.optional("calibration_step")) {
+    config.calibration_step = step->positive_number();
+  }
   const std::optional<YamlReader> elements = node.optional("elements");
   if (!elements) {
     return config;

@@ -31,6 +31,14 @@ TEST(RiskConfigFile, ShippedDefaultEqualsTheCompiledDefaults) {
     EXPECT_EQ(loaded.element(kind).enabled, compiled.element(kind).enabled) << element_name(kind);
     EXPECT_EQ(loaded.element(kind).mapping, compiled.element(kind).mapping) << element_name(kind);
   }
+  EXPECT_EQ(loaded.calibration_step, compiled.calibration_step);
+}
+
+TEST(RiskConfigFile, ReadsTheCalibrationStepAndRefusesABadOne) {
+  EXPECT_EQ(parse_risk_config("calibration_step: 0.25\n", "risk.yaml").calibration_step, 0.25);
+  EXPECT_TRUE(rejects("calibration_step: 0\n", 1, {"calibration_step"}));
+  EXPECT_TRUE(rejects("elements: {}\ncalibration_step: -1\n", 2, {"calibration_step"}));
+  EXPECT_TRUE(rejects("calibration_step: fast\n", 1, {"calibration_step"}));
 }
 
 TEST(RiskConfigFile, ReadsEveryShapeAndConvertsDegrees) {
@@ -126,7 +134,8 @@ TEST(RiskConfigFile, RefusesUnknownElementsAndKeys) {
               3, {"key 'elements.wind_gusts'", "unknown key", "obstacle_distance"}));
   EXPECT_TRUE(rejects("elements:\n  contact_counts: {enabled: false}\n", 2,
                       {"did you mean 'contact_count'"}));
-  EXPECT_TRUE(rejects("risk: {}\n", 1, {"key 'risk'", "allowed keys here: elements"}));
+  EXPECT_TRUE(
+      rejects("risk: {}\n", 1, {"key 'risk'", "allowed keys here: calibration_step, elements"}));
   // Angles need their unit in the key.
   EXPECT_TRUE(rejects("elements:\n  turn: {proportional: {probability: 0.02, per: 45}}\n", 2,
                       {"elements.turn.proportional.per", "did you mean 'per_deg'"}));

@@ -84,6 +84,7 @@ void validate(double uav_radius, double max_tether_length, const RateLimits& lim
   require(config.anchor_clearance >= 0.0, "anchor_clearance must be >= 0");
   require(config.slip_speed >= 0.0, "slip_speed must be >= 0");
   require(config.min_free_length >= 0.0, "min_free_length must be >= 0");
+  require(config.min_wrap_time >= 0.0, "min_wrap_time must be >= 0");
   require(config.max_length_release >= 0.0, "max_length_release must be >= 0");
   require(config.gimbal_min_pitch <= config.gimbal_max_pitch,
           "gimbal_min_pitch must not exceed gimbal_max_pitch");
@@ -365,7 +366,8 @@ void TetheredUavSim::update_tether(const Vec3& uav) {
     // line does not wrap and unwrap at every step (friction holds a real tether there too).
     const double straightened =
         -std::sin(config_.release_angle) * (contact - below).norm() * (uav - contact).norm();
-    if (sim_detail::bend_side(below, contact, uav, frames_.back().bend) >= straightened ||
+    if (time_ - frames_.back().formed_at < config_.min_wrap_time ||
+        sim_detail::bend_side(below, contact, uav, frames_.back().bend) >= straightened ||
         !sim_detail::sight_from_anchor(map_, below, uav, clearance)) {
       break;
     }
@@ -387,7 +389,7 @@ void TetheredUavSim::update_tether(const Vec3& uav) {
       return;  // no admissible contact: the segment stays as it is until one appears
     }
     contacts_.push_back({wrap->contact, wrap->object});
-    frames_.push_back({wrap->bend, wrap->edge_axis, wrap->edge_low, wrap->edge_high});
+    frames_.push_back({wrap->bend, wrap->edge_axis, wrap->edge_low, wrap->edge_high, time_});
     record(SimEvent::Kind::kContactFormed, uav, wrap->object);
     if (wrap->object != kFreeSpace && !map_.object(wrap->object).tether_contact_allowed) {
       record(SimEvent::Kind::kForbiddenContact, uav, wrap->object);

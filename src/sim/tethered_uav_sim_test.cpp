@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -357,6 +358,42 @@ void check_wrap_and_release(bool slip) {
 TEST(TetheredUavSim, TetherWrapsTheShaftsVerticalEdgesAndUnwraps) { check_wrap_and_release(true); }
 
 TEST(TetheredUavSim, WithoutSlipContactsStayWhereTheyFormed) { check_wrap_and_release(false); }
+
+// Hovering with the default wander on the line through the reel and the shaft's near-left
+// edge, the tether touches and leaves the edge as the UAV wanders across it. The release
+// hysteresis (release_angle and min_wrap_time) keeps that to a few contacts a minute.
+std::size_t contacts_formed_hovering_on_the_wrap_line(double min_wrap_time, std::uint64_t seed) {
+  SimConfig config;
+  config.seed = seed;
+  config.min_wrap_time = min_wrap_time;
+  TetheredUavSim sim = make_sim(iros_column().map, config);
+  EXPECT_TRUE(test_support::take_off(sim));
+  EXPECT_TRUE(fly_to(sim, {1.0, 2.5, 1.2}, 0.2, 60.0));
+  EXPECT_TRUE(fly_to(sim, {2.5, 2.5, 1.2}, 0.2, 60.0));
+  // Reel (0.33, 1.65) -> edge (1.485, 1.815), extended to x = 2.5.
+  const Vec3 on_line(2.5, 1.65 + (2.5 - 0.33) * 0.165 / 1.155, 1.2);
+  EXPECT_TRUE(fly_to(sim, on_line, 0.2, 60.0));
+  const std::size_t before = count(sim, SimEvent::Kind::kContactFormed);
+  for (double end = sim.time() + 60.0; sim.time() < end;) {
+    sim.send(test_support::chase(sim, on_line));
+    sim.wait_for_telemetry();
+  }
+  EXPECT_EQ(count(sim, SimEvent::Kind::kCollision), 0U);
+  return count(sim, SimEvent::Kind::kContactFormed) - before;
+}
+
+TEST(TetheredUavSim, HoveringOnAWrapLineFormsFewContacts) {
+  std::size_t with_hysteresis = 0;
+  std::size_t without = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    with_hysteresis += contacts_formed_hovering_on_the_wrap_line(SimConfig{}.min_wrap_time, seed);
+    without += contacts_formed_hovering_on_the_wrap_line(0.0, seed);
+  }
+  std::printf("contacts formed in 3 x 60 s on the wrap line: %zu (min_wrap_time 0: %zu)\n",
+              with_hysteresis, without);
+  EXPECT_LE(with_hysteresis, 3U * 10U);
+  EXPECT_LE(with_hysteresis, without);
+}
 
 TEST(TetheredUavSim, WrappingAForbiddenObjectIsReported) {
   TetheredUavSim sim = make_sim(forbidden_column(), calm_config());

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "tava/core/error.hpp"
+#include "tava/core/point_text.hpp"
 #include "tava/map/ray_cast.hpp"
 #include "tether/triangle_voxels.hpp"
 
@@ -24,10 +25,6 @@ constexpr double kSweepStepVoxels = 0.25;
 bool in_free_voxel(const VoxelMap& map, const Vec3& point) {
   const std::optional<Index3> voxel = map.geometry().voxel_containing(point);
   return !voxel || !map.occupied(*voxel);
-}
-
-std::string describe(const Vec3& p) {
-  return fmt::format("({:.3f}, {:.3f}, {:.3f})", p.x(), p.y(), p.z());
 }
 
 // The contact for a tether grazing the cube [box_min, box_max]: the cube's point nearest the
@@ -118,7 +115,7 @@ class Planner {
         // too tight for the tether to be placed in.
         throw InfeasibleError(fmt::format(
             "waypoint {}: the tether cannot be placed around {} near {}", index,
-            object_name(map_, stack_.active().object), describe(stack_.active().point)));
+            object_name(map_, stack_.active().object), describe_point(stack_.active().point)));
       }
       const GrazingContact contact =
           find_grazing_contact(map_, stack_.active().point, clear_end, waypoint,
@@ -127,7 +124,7 @@ class Planner {
           !map_.object(contact.object).tether_contact_allowed) {
         throw InfeasibleError(fmt::format(
             "waypoint {}: the tether would wrap '{}' at {}, which does not allow tether contact",
-            index, object_name(map_, contact.object), describe(contact.point)));
+            index, object_name(map_, contact.object), describe_point(contact.point)));
       }
       stack_.push(contact.point, contact.object);
       plan_.events.push_back({ContactEvent::Kind::kPush, index, contact.point, contact.object,

@@ -16,6 +16,22 @@ constexpr double kSameContactDistance = 1e-9;
 // Step of the central differences of the catenary's closed forms in the sensed elevation, rad.
 constexpr double kCatenaryDifferenceStep = 1e-6;
 
+// The parameter along the edge (0 at edge.low) of the point where below -> point -> above is
+// shortest: unfolded about the edge's line, it divides the two ends' projections in the ratio
+// of their distances from the line.
+double shortest_on_edge(const Vec3& below, const Vec3& above, const Vec3& low,
+                        const Vec3& direction) {
+  const double below_along = (below - low).dot(direction);
+  const double above_along = (above - low).dot(direction);
+  const double below_off = ((below - low) - below_along * direction).norm();
+  const double above_off = ((above - low) - above_along * direction).norm();
+  const double total = below_off + above_off;
+  if (!(total > 0.0)) {
+    return below_along;
+  }
+  return below_along + (above_along - below_along) * below_off / total;
+}
+
 bool same_contact(const ContactPoint& a, const ContactPoint& b) {
   return a.object == b.object && (a.point - b.point).norm() <= kSameContactDistance;
 }
@@ -54,6 +70,8 @@ PathFollower::PathFollower(std::vector<PlannedWaypoint> path, const Vec3& view_t
       config_(config),
       stack_(path_.empty() || path_.front().stack.empty() ? Vec3::Zero()
                                                           : path_.front().stack.front().point),
+      anchored_(stack_),
+      command_stack_(stack_),
       position_(config.position, limits) {
   if (path_.empty()) {
     throw std::invalid_argument("PathFollower: the path is empty");
@@ -80,7 +98,22 @@ PathFollower::PathFollower(std::vector<PlannedWaypoint> path, const Vec3& view_t
       limits_.gimbal < 0.0) {
     throw std::invalid_argument("PathFollower: yaw and gimbal limits must be finite and >= 0");
   }
+  if (config_.contact_feedback.max_sweeps < 0 || !(config_.contact_feedback.tolerance >= 0.0) ||
+      !(config_.contact_feedback.min_edge_sine >= 0.0)) {
+    throw std::invalid_argument(
+        "PathFollower: contact feedback needs sweeps, tolerance, sine >= 0");
+  }
+  edges_.resize(path_.size());
+  for (std::size_t index = 0; index < path_.size(); ++index) {
+    const std::vector<ContactPoint>& planned = path_[index].stack;
+    edges_[index].resize(planned.size());
+    for (std::size_t entry = 1; entry < planned.size() && config_.contact_feedback.edge; ++entry) {
+      edges_[index][entry] = config_.contact_feedback.edge(planned[entry]);
+    }
+  }
   sync_stack(path_.front());
+  anchored_ = stack_;
+  command_stack_ = stack_;
   status_.contact_count = stack_.contact_count();
   status_.estimate = stack_.reel();
 }
@@ -116,8 +149,79 @@ FollowerCommand PathFollower::hold(const char* reason) {
   return {};
 }
 
-Vec3 PathFollower::locate(const TetherReading& reading) const {
-  Vec3 planned = localize(stack_, reading, config_.localization);
+ContactStack PathFollower::reanchor(const ContactStack& base, const TetherReading& reading) const {
+  const std::vector<std::optional<ContactEdge>>& edges = edges_[status_.waypoint];
+  const std::vector<ContactPoint>& entries = base.entries();
+  bool any_edge = false;
+  for (std::size_t index = 1; index < entries.size() && index < edges.size(); ++index) {
+    any_edge = any_edge || edges[index].has_value();
+  }
+  if (!any_edge || config_.contact_feedback.max_sweeps == 0) {
+    return base;
+  }
+  // The direction of the free segment's chord, from the sensed angles alone.
+  const Vec3 outgoing = to_cartesian(
+      chord_of_free_segment({1.0, reading.elevation, reading.azimuth}, config_.localization));
+  std::vector<Vec3> points;
+  points.reserve(entries.size());
+  for (const ContactPoint& entry : entries) {
+    points.push_back(entry.point);
+  }
+  const std::size_t top = points.size() - 1;
+  // Gauss-Seidel on the frictionless equilibrium: each contact where the tether through its
+  // neighbours is shortest; the active one where its incoming segment makes the same angle
+  // with the edge as the measured outgoing one (the tension's component along the edge
+  // balances). On parallel edges (a shaft's) this is the unfolded straight line.
+  for (int sweep = 0; sweep < config_.contact_feedback.max_sweeps; ++sweep) {
+    double largest_move = 0.0;
+    for (std::size_t index = 1; index <= top && index < edges.size(); ++index) {
+      if (!edges[index]) {
+        continue;
+      }
+      const Vec3& low = edges[index]->low;
+      const Vec3 span = edges[index]->high - low;
+      const double length = span.norm();
+      if (!(length > 0.0)) {
+        continue;
+      }
+      const Vec3 direction = span / length;
+      double along = 0.0;
+      if (index < top) {
+        along = shortest_on_edge(points[index - 1], points[index + 1], low, direction);
+      } else {
+        const double cosine = outgoing.dot(direction);
+        const double sine = std::sqrt(std::max(0.0, 1.0 - cosine * cosine));
+        if (sine < config_.contact_feedback.min_edge_sine) {
+          continue;
+        }
+        const Vec3 from_below = low - points[index - 1];
+        const double below_along = from_below.dot(direction);
+        const double below_off = (from_below - below_along * direction).norm();
+        along = cosine * below_off / sine - below_along;
+      }
+      const Vec3 moved = low + direction * std::clamp(along, 0.0, length);
+      largest_move = std::max(largest_move, (moved - points[index]).norm());
+      points[index] = moved;
+    }
+    if (largest_move <= config_.contact_feedback.tolerance) {
+      break;
+    }
+  }
+  ContactStack moved(points.front());
+  for (std::size_t index = 1; index < points.size(); ++index) {
+    moved.push(points[index], entries[index].object);
+  }
+  return moved;
+}
+
+Vec3 PathFollower::locate(const TetherReading& reading) {
+  command_stack_ = reanchor(stack_, reading);
+  anchored_ = command_stack_;
+  Vec3 planned = localize(anchored_, reading, config_.localization);
+  if (!planned.allFinite() && command_stack_.contact_count() > 0) {
+    anchored_ = stack_;  // the plan's contacts, should the moved ones not fit the reading
+    planned = localize(anchored_, reading, config_.localization);
+  }
   if (planned.allFinite() || stack_.contact_count() == 0) {
     return planned;  // NaN from the reel alone: the reading itself is negative
   }
@@ -133,7 +237,13 @@ Vec3 PathFollower::locate(const TetherReading& reading) const {
     }
     wrapped.push(contact.point, contact.object);
   }
-  return localize(wrapped, reading, config_.localization);
+  anchored_ = reanchor(wrapped, reading);
+  Vec3 estimate = localize(anchored_, reading, config_.localization);
+  if (!estimate.allFinite()) {
+    anchored_ = wrapped;
+    estimate = localize(anchored_, reading, config_.localization);
+  }
+  return estimate;
 }
 
 FollowerCommand PathFollower::tick(const TetherReading& reading, const ViewAngles& view,
@@ -173,13 +283,14 @@ FollowerCommand PathFollower::tick(const TetherReading& reading, const ViewAngle
   status_.hold_reason.clear();
   status_.estimate = estimate;
   status_.contact_count = stack_.contact_count();
+  status_.contact_shift = (command_stack_.active().point - stack_.active().point).norm();
   status_.used_position_in_cone = false;
   return {tether_command(reading, dt), view_command};
 }
 
 TetherRateCommand PathFollower::tether_command(const TetherReading& reading, double dt) {
   const Vec3& target = path_[status_.waypoint].position;
-  const Vec3& anchor = stack_.active().point;
+  const Vec3& anchor = command_stack_.active().point;
   if (config_.primitive == PrimitiveKind::kVelocity && !status_.finished) {
     const TetherCoordinates effective = to_tether(status_.estimate - anchor);
     const VelocityCommand velocity =
@@ -199,7 +310,7 @@ TetherRateCommand PathFollower::tether_command(const TetherReading& reading, dou
   // sensor the tangent, so the waypoint's chord becomes the arc and tangent it would produce.
   TetherCoordinates desired =
       sensed_of_free_segment(to_tether(target - anchor), config_.localization);
-  desired.length += stack_.static_length();
+  desired.length += command_stack_.static_length();
   const TetherCoordinates measured{reading.arc_length, reading.elevation, reading.azimuth};
   return position_.update(desired, measured, dt);
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -411,6 +412,56 @@ TEST(PathFollower, ShortReadingLocalizesWithTheContactsItReaches) {
   EXPECT_FALSE(follower.status().holding);
   EXPECT_TRUE(follower.status().estimate.isApprox(uav, 1e-12));
   EXPECT_GT(command.tether.length_rate, 0.0);  // pays out toward the planned length
+}
+
+// Contact feedback: the tether wrapped a vertical edge higher than planned (it slid there).
+// With the edge known, the follower moves the contact to where a taut frictionless tether lies
+// for the measured direction (equal slopes on both sides of the edge, unfolded) and localizes
+// exactly; from the planned contact the estimate is off by the origin's shift.
+TEST(PathFollower, ContactFeedbackReanchorsOnTheEdge) {
+  const Vec3 reel = Vec3::Zero();
+  const double slope = 0.5;  // rise per horizontal metre of the unfolded taut tether
+  const Vec3 actual(1.0, 0.5, std::hypot(1.0, 0.5) * slope);
+  const Vec3 uav = actual + Vec3(1.0, 0.7, std::hypot(1.0, 0.7) * slope);
+  ContactStack planned(reel);
+  planned.push({1.0, 0.5, 0.2}, 1);
+  const std::vector<PlannedWaypoint> path = plan(planned, {uav});
+  const TetherCoordinates free = to_tether(uav - actual);
+  const TetherReading reading{actual.norm() + free.length, free.elevation, free.azimuth};
+  PathFollowerConfig config;
+  config.localization = LocalizationModel::kStraight;
+  config.require_view_on_target = false;
+  config.acceptance_radius = 0.0;
+  PathFollower open_loop(path, uav, RateLimits{}, config);
+  open_loop.tick(reading, {}, kTick);
+  EXPECT_GT((open_loop.status().estimate - uav).norm(), 0.2);
+  EXPECT_EQ(open_loop.status().contact_shift, 0.0);
+
+  config.contact_feedback.edge = [](const ContactPoint& contact) -> std::optional<ContactEdge> {
+    return ContactEdge{{contact.point.x(), contact.point.y(), 0.0},
+                       {contact.point.x(), contact.point.y(), 3.0}};
+  };
+  PathFollower follower(path, uav, RateLimits{}, config);
+  follower.tick(reading, {}, kTick);
+  EXPECT_NEAR((follower.status().estimate - uav).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(follower.status().contact_shift, actual.z() - 0.2, 1e-9);
+  EXPECT_NEAR((follower.anchored_stack().active().point - actual).norm(), 0.0, 1e-9);
+  // The plan itself is kept: the next waypoint's stack is compared with it.
+  EXPECT_EQ(follower.stack().active().point, planned.active().point);
+
+  // Two contacts on parallel edges (a shaft's near and far edge): one straight unfolded line.
+  const Vec3 far(1.0, 1.0, actual.z() + 0.5 * slope);
+  const Vec3 end = far + Vec3(0.8, 0.6, 1.0 * slope);
+  ContactStack two(reel);
+  two.push({1.0, 0.5, 0.9}, 1);
+  two.push({1.0, 1.0, 0.1}, 1);
+  const TetherCoordinates last = to_tether(end - far);
+  const TetherReading two_reading{actual.norm() + (far - actual).norm() + last.length,
+                                  last.elevation, last.azimuth};
+  PathFollower two_follower(plan(two, {end}), end, RateLimits{}, config);
+  two_follower.tick(two_reading, {}, kTick);
+  EXPECT_NEAR((two_follower.status().estimate - end).norm(), 0.0, 1e-6);
+  EXPECT_NEAR((two_follower.anchored_stack().entries()[1].point - actual).norm(), 0.0, 1e-6);
 }
 
 TEST(PathFollower, BadConstruction) {

@@ -20,6 +20,16 @@ bool separated_on(const Vec3& axis, const Vec3& v0, const Vec3& v1, const Vec3& 
   return std::min({p0, p1, p2}) > radius || std::max({p0, p1, p2}) < -radius;
 }
 
+// The plane filter: the least cross product, relative to the triangle's scale, for which the
+// plane is trusted; and the slack, relative to that scale, far above any rounding of the
+// exact test (about 1e-16 relative) or of the filter's own plane.
+constexpr double kPlaneFilterMinArea = 1e-6;
+constexpr double kPlaneFilterSlack = 1e-7;
+constexpr double kPlaneFilterRounding = 1e-10;
+// How far (in voxels) the slabs and rows of triangle_rows_in_slab are widened: far above
+// rounding, so no cube that meets the triangle is missed.
+constexpr double kSlabWidening = 0.01;
+
 // How much (relative) the box is grown before the triangle is clipped to it, so that a
 // triangle that only touches it leaves a polygon despite rounding.
 constexpr double kClipGrowth = 1e-9;
@@ -112,6 +122,64 @@ bool triangle_overlaps_box_beyond_corners(const Vec3& a, const Vec3& b, const Ve
     if (within) return false;
   }
   return true;
+}
+
+TrianglePlaneFilter triangle_plane_filter(const Vec3& a, const Vec3& b, const Vec3& c,
+                                          const Vec3& half_size) {
+  TrianglePlaneFilter filter;
+  const Vec3 first = b - a;
+  const Vec3 second = c - a;
+  const Vec3 cross = first.cross(second);
+  // The scale of the problem: the box, the triangle's extent and where it lies.
+  const double extent = (a.cwiseMax(b).cwiseMax(c) - a.cwiseMin(b).cwiseMin(c)).maxCoeff();
+  const double size = 2.0 * half_size.maxCoeff() + extent;
+  const double place = a.cwiseAbs().cwiseMax(b.cwiseAbs()).cwiseMax(c.cwiseAbs()).maxCoeff();
+  // Usable when the cross product is far above its rounding (of order 1e-16 * place * size),
+  // so the plane found is within ~1e-10 rad of the true one.
+  const double area = cross.norm();
+  if (!std::isfinite(area) || !(area >= kPlaneFilterMinArea * size * (size + place))) {
+    return filter;
+  }
+  filter.usable = true;
+  filter.normal = cross / area;
+  filter.offset = filter.normal.dot(a);
+  filter.reach = half_size.dot(filter.normal.cwiseAbs()) + kPlaneFilterSlack * (size + place);
+  filter.rounding = kPlaneFilterRounding * (size + place);
+  return filter;
+}
+
+bool triangle_rows_in_slab(const GridGeometry& grid, const Vec3& a, const Vec3& b, const Vec3& c,
+                           int i, int& j_first, int& j_last) {
+  const double widen = kSlabWidening * grid.resolution;
+  const double slab_low = grid.origin.x() + i * grid.resolution - widen;
+  const double slab_high = grid.origin.x() + (i + 1) * grid.resolution + widen;
+  // The triangle's part in the slab is convex, spanned by the corners inside the slab and
+  // the edges' crossings of its two planes: its y-range is theirs.
+  double low = std::numeric_limits<double>::infinity();
+  double high = -low;
+  const auto take = [&](double y) {
+    low = std::min(low, y);
+    high = std::max(high, y);
+  };
+  const std::array<const Vec3*, 3> corners = {&a, &b, &c};
+  for (int n = 0; n < 3; ++n) {
+    const Vec3& p = *corners[static_cast<std::size_t>(n)];
+    const Vec3& q = *corners[static_cast<std::size_t>((n + 1) % 3)];
+    if (p.x() >= slab_low && p.x() <= slab_high) take(p.y());
+    if (p.x() == q.x()) continue;
+    for (const double plane : {slab_low, slab_high}) {
+      const double t = (plane - p.x()) / (q.x() - p.x());
+      if (t >= 0.0 && t <= 1.0) take(p.y() + t * (q.y() - p.y()));
+    }
+  }
+  if (!(low <= high)) return false;
+  int first = 0;
+  int last = -1;
+  axis_range((low - widen - grid.origin.y()) / grid.resolution,
+             (high + widen - grid.origin.y()) / grid.resolution, grid.dims.y(), first, last);
+  j_first = std::max(j_first, first);
+  j_last = std::min(j_last, last);
+  return j_first <= j_last;
 }
 
 VoxelRange voxels_near_box(const GridGeometry& grid, const Vec3& low, const Vec3& high) {

@@ -3,7 +3,9 @@
 // references at the end exist only for the tests.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <optional>
 
 #include "tava/core/types.hpp"
@@ -48,11 +50,40 @@ struct VoxelRange {
 };
 VoxelRange voxels_near_box(const GridGeometry& grid, const Vec3& low, const Vec3& high);
 
+// A conservative test on the triangle's plane that skips boxes cheaply: a box whose centre
+// lies farther from the plane than the box reaches along its normal, plus a slack far above
+// the rounding of the exact test, cannot overlap the triangle. Not `usable` (then it skips
+// nothing) for a triangle so thin that its plane is poorly determined.
+struct TrianglePlaneFilter {
+  bool usable = false;
+  Vec3 normal = Vec3::Zero();  // unit
+  double offset = 0.0;         // normal . a
+  double reach = 0.0;          // half_size . |normal| + slack
+  double rounding = 0.0;       // far above the rounding of distance(), far below the slack
+
+  // The signed distance from the plane, in metres.
+  double distance(const Vec3& point) const { return normal.dot(point) - offset; }
+  bool may_overlap(const Vec3& center) const {
+    return !usable || std::abs(distance(center)) <= reach;
+  }
+};
+TrianglePlaneFilter triangle_plane_filter(const Vec3& a, const Vec3& b, const Vec3& c,
+                                          const Vec3& half_size);
+
+// Narrows [j_first, j_last] to the voxel rows along y whose closed cubes in the slab of
+// voxels i (along x, widened a little) can meet the triangle: those near the y-range of the
+// triangle's part in the slab. False when none can.
+bool triangle_rows_in_slab(const GridGeometry& grid, const Vec3& a, const Vec3& b, const Vec3& c,
+                           int i, int& j_first, int& j_last);
+
 // Visits, in C order, every voxel of the grid for which `wanted(flat_index)` holds and whose
 // closed cube the triangle overlaps beyond `margin` of its corners
 // (triangle_overlaps_box_beyond_corners), until `visit(voxel)` returns true. Returns whether
 // it did. `wanted` comes first because it is cheap (an occupancy lookup) and the overlap test
-// is not.
+// is not. Boxes that cannot overlap are skipped before either: rows along y outside the
+// triangle's part in each slab along x, then the parts of each column along z that lie away
+// from the triangle's plane (the rest widened by a voxel each way), then single boxes by the
+// plane filter. What is visited does not change.
 template <typename Wanted, typename Visit>
 bool find_voxel_overlapping_triangle(const GridGeometry& grid, const Vec3& a, const Vec3& b,
                                      const Vec3& c, double margin, Wanted wanted, Visit visit) {
@@ -60,12 +91,36 @@ bool find_voxel_overlapping_triangle(const GridGeometry& grid, const Vec3& a, co
       voxels_near_box(grid, a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c));
   if (range.empty()) return false;
   const Vec3 half_size = Vec3::Constant(0.5 * grid.resolution);
+  const TrianglePlaneFilter plane = triangle_plane_filter(a, b, c, half_size);
   for (int i = range.first.x(); i <= range.last.x(); ++i) {
-    for (int j = range.first.y(); j <= range.last.y(); ++j) {
-      for (int k = range.first.z(); k <= range.last.z(); ++k) {
+    int j_first = range.first.y();
+    int j_last = range.last.y();
+    if (!triangle_rows_in_slab(grid, a, b, c, i, j_first, j_last)) continue;
+    for (int j = j_first; j <= j_last; ++j) {
+      int k_first = range.first.z();
+      int k_last = range.last.z();
+      if (plane.usable) {
+        // |distance(centre)| <= reach along the column: an interval of k, widened by one.
+        const double at_bottom = plane.distance(grid.center(Index3(i, j, 0)));
+        const double per_voxel = plane.normal.z() * grid.resolution;
+        const double k_low = (-plane.reach - at_bottom) / per_voxel;
+        const double k_high = (plane.reach - at_bottom) / per_voxel;
+        const double lowest = std::floor(std::min(k_low, k_high)) - 1.0;
+        const double highest = std::ceil(std::max(k_low, k_high)) + 1.0;
+        if (std::isfinite(lowest) && std::isfinite(highest)) {
+          if (lowest > k_last || highest < k_first) continue;
+          k_first = static_cast<int>(std::max(lowest, static_cast<double>(k_first)));
+          k_last = static_cast<int>(std::min(highest, static_cast<double>(k_last)));
+        } else if (plane.normal.z() == 0.0 && std::abs(at_bottom) > plane.reach + plane.rounding) {
+          continue;  // a vertical plane: the distance is the same all along the column
+        }
+      }
+      for (int k = k_first; k <= k_last; ++k) {
         if (!wanted(grid.index(i, j, k))) continue;
         const Index3 voxel(i, j, k);
-        if (triangle_overlaps_box_beyond_corners(a, b, c, grid.center(voxel), half_size, margin) &&
+        const Vec3 center = grid.center(voxel);
+        if (plane.may_overlap(center) &&
+            triangle_overlaps_box_beyond_corners(a, b, c, center, half_size, margin) &&
             visit(voxel)) {
           return true;
         }

@@ -192,6 +192,76 @@ TEST(TriangleBox, AgreesWithDenseSamplingOnRandomMaps) {
   EXPECT_GT(found_by_sampling, 1000);
 }
 
+// The search skips rows, column stretches and boxes it proves cannot overlap (the plane
+// filter); it must visit exactly what testing every voxel of the grid visits, in the same
+// order. Corners on voxel centres, faces and corners and planes parallel to the axes put many
+// boxes exactly at the plane's reach; thin and tiny triangles make the plane uncertain.
+TEST(TriangleBox, SkippingBoxesChangesNothingThatIsVisited) {
+  Rng rng = make_rng(4242);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_int_distribution<int> lattice(-2, 20);
+  std::bernoulli_distribution filled(0.3);
+  std::size_t visited = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const double resolution = trial % 2 == 0 ? 0.1 : 1.0;
+    const GridGeometry grid{Vec3(-0.35, 0.15, -0.1) * resolution * 10.0, resolution,
+                            Index3(9, 8, 7)};
+    VoxelMap map(grid);
+    map.add_object({"rubble", {1, 1, 1}, true});
+    for (std::size_t index = 0; index < grid.voxel_count(); ++index) {
+      if (filled(rng)) map.set(index, 1);
+    }
+    const Vec3 extent = grid.max_corner() - grid.origin;
+    const auto random_point = [&] {
+      switch (trial % 4) {
+        case 0:  // anywhere, some outside
+          return Vec3(grid.origin +
+                      Vec3(unit(rng) * 1.4 - 0.2, unit(rng) * 1.4 - 0.2, unit(rng) * 1.4 - 0.2)
+                          .cwiseProduct(extent));
+        default:  // on the half-voxel lattice: centres, faces, edges, corners
+          return Vec3(grid.origin +
+                      0.5 * resolution * Vec3(lattice(rng), lattice(rng), lattice(rng)));
+      }
+    };
+    Vec3 a = random_point();
+    Vec3 b = random_point();
+    Vec3 c = random_point();
+    if (trial % 7 == 1) b.z() = c.z() = a.z();                          // horizontal
+    if (trial % 7 == 2) b.x() = c.x() = a.x();                          // vertical, across x
+    if (trial % 7 == 3) b.y() = c.y() = a.y();                          // vertical, across y
+    if (trial % 7 == 4) c = a + 1e-3 * (b - a) + Vec3(0.0, 0.0, 1e-7);  // a sliver
+    if (trial % 7 == 5) c = b + 0.5 * (b - a);                          // a segment
+    const double margin = trial % 3 == 0 ? 0.0 : 0.3 * resolution;
+
+    std::vector<Index3> found;
+    find_voxel_overlapping_triangle(
+        grid, a, b, c, margin, [&](std::size_t index) { return map.occupied(index); },
+        [&](const Index3& voxel) {
+          found.push_back(voxel);
+          return false;
+        });
+    std::vector<Index3> every;
+    const Vec3 half_size = Vec3::Constant(0.5 * resolution);
+    for (int i = 0; i < grid.dims.x(); ++i) {
+      for (int j = 0; j < grid.dims.y(); ++j) {
+        for (int k = 0; k < grid.dims.z(); ++k) {
+          const Index3 voxel(i, j, k);
+          if (map.occupied(voxel) && triangle_overlaps_box_beyond_corners(
+                                         a, b, c, grid.center(voxel), half_size, margin)) {
+            every.push_back(voxel);
+          }
+        }
+      }
+    }
+    ASSERT_EQ(found.size(), every.size()) << "trial " << trial;
+    for (std::size_t n = 0; n < found.size(); ++n) {
+      EXPECT_EQ(found[n], every[n]) << "trial " << trial;
+    }
+    visited += every.size();
+  }
+  EXPECT_GT(visited, 2000U);
+}
+
 TEST(TriangleBox, TheMarginIgnoresOnlyBoxesMetNearACorner) {
   const Vec3 a(0, 0, 0), b(1, 0, 0), c(0, 2, 0);
   const Vec3 tiny = Vec3::Constant(0.01);

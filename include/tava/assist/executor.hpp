@@ -21,6 +21,11 @@ struct ExecutorConfig {
   // outside it means localization has failed (a contact that formed elsewhere than planned):
   // the executor holds, as on bad telemetry. Empty: every estimate is plausible.
   std::function<bool(const Vec3&)> estimate_plausible;
+  // A fault the caller watches for on every tick (e.g. the tether at its limit): a non-empty
+  // answer makes the executor hold (zero rates) and return kAborted with it at once. Empty:
+  // none.
+  std::function<std::string(const Telemetry&, const FollowerStatus&)> fault;
+  double land_timeout = 120.0;  // seconds for the vehicle to report kPerched after land()
 };
 
 enum class ExecutionOutcome {
@@ -53,8 +58,18 @@ class Executor {
   // `hold_seconds`. The path comes from plan_contacts (each waypoint with its contacts).
   ExecutionResult follow(const std::vector<PlannedWaypoint>& path, const Vec3& view_target,
                          double hold_seconds = 0.0, const ExecutionObserver& observer = {});
+  // Sends zero rates (the vehicle holds its tether angles and length) for `seconds`.
+  ExecutionResult hold(double seconds, const ExecutionObserver& observer = {});
+  // Lands (the vehicle reels in along its tether) and waits until it reports kPerched.
+  ExecutionResult land(const ExecutionObserver& observer = {});
 
  private:
+  // Sends `request` and waits until the vehicle reports `target`: kNotFlying with "`what` did
+  // not `goal` within `timeout` s" when it does not, or its motors stop.
+  ExecutionResult change_state(const std::function<void()>& request, FlightState target,
+                               const char* what, const char* goal, double timeout,
+                               const ExecutionObserver& observer);
+
   TetheredVehicle& vehicle_;
   ExecutorConfig config_;
 };

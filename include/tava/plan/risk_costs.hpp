@@ -14,6 +14,8 @@ namespace tava {
 RiskState locale_risk_state(const ScalarField& distance, const ScalarField& visibility,
                             double uav_radius, const Index3& voxel);
 
+// Locale and traverse terms carry the grid's exposure (RiskModel::exposure_for_step of the
+// fields' resolution), as risk_states_of gives the evaluator, so the two agree.
 class RiskStepCosts final : public StepCostModel {
  public:
   // The fields must be on one grid and outlive this object; so must the model.
@@ -29,6 +31,7 @@ class RiskStepCosts final : public StepCostModel {
   const ScalarField& distance_;
   const ScalarField& visibility_;
   double uav_radius_;
+  double exposure_;  // of every state of this grid (RiskState::exposure)
 };
 
 }  // namespace tava

@@ -24,6 +24,9 @@ struct PlanningWorld {
   Vec3 reel = Vec3::Zero();
   double uav_radius = 0.3;
   double max_tether_length = 10.0;
+  // RiskState::exposure of every state: the grid's resolution over the risk model's
+  // calibration step (RiskModel::exposure_for_step); plan_task refuses a mismatch.
+  double state_exposure = 1.0;
 };
 
 struct TaskPlannerConfig {

@@ -45,6 +45,12 @@ struct RiskState {
   // Elevation of the UAV above the active anchor (the last contact point, or the reel),
   // radians in [−pi/2, pi/2]; near pi/2 the azimuth is undefined (the motion singularity).
   double anchor_elevation = 0.0;
+  // How many calibrated states this state stands for. The element constants are per state of
+  // the grid they were calibrated on (RiskConfig::calibration_step); a state of a finer grid is
+  // a shorter stretch of flight, so its locale and traverse risks compound as
+  // 1 − (1 − r)^exposure, a hazard per metre. Action elements already scale with the step (or
+  // count events: a turn), so exposure leaves them alone. 1: the calibrated grid.
+  double exposure = 1.0;
 };
 
 // Reads every state of the prefix; see RiskElement::history().
@@ -72,8 +78,9 @@ class RiskElement {
   // caller may pass only the last history() states). Units are the element's own.
   virtual double quantity(std::span<const RiskState> prefix) const = 0;
 
-  // r_k(s_0..s_i) = mapping(quantity(prefix)), in [0, 1]. Throws std::invalid_argument for an
-  // empty prefix or a NaN quantity, naming the element.
+  // r_k(s_0..s_i) = mapping(quantity(prefix)), in [0, 1], compounded over the last state's
+  // exposure for locale and traverse elements. Throws std::invalid_argument for an empty
+  // prefix, a NaN quantity or an exposure that is not finite and positive, naming the element.
   double probability(std::span<const RiskState> prefix) const;
 
  private:

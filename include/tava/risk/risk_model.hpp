@@ -49,6 +49,9 @@ struct RiskConfig {
   ElementConfig motion_singularity{
       true,
       TrapezoidMapping{.a = deg_to_rad(70.0), .b = deg_to_rad(85.0), .peak = 0.1, .base = 0.0}};
+  // The step, m, that the per-state constants above describe: the staircase's 0.4 m voxels
+  // (§3.5). On a grid of resolution h each state has exposure h / calibration_step (RiskState).
+  double calibration_step = 0.4;
 
   ElementConfig& element(RiskElementKind kind);
   const ElementConfig& element(RiskElementKind kind) const;
@@ -58,12 +61,16 @@ class RiskModel {
  public:
   // The enabled elements of `config`, in RiskElementKind order.
   explicit RiskModel(const RiskConfig& config = {});
-  // Any elements (none may be null), in the order given.
-  explicit RiskModel(std::vector<std::unique_ptr<RiskElement>> elements);
+  // Any elements (none may be null), in the order given; calibrated on `calibration_step`.
+  explicit RiskModel(std::vector<std::unique_ptr<RiskElement>> elements,
+                     double calibration_step = RiskConfig{}.calibration_step);
 
   std::size_t element_count() const { return elements_.size(); }
   const RiskElement& element(std::size_t index) const { return *elements_.at(index); }
   std::vector<std::string> element_names() const;
+  double calibration_step() const { return calibration_step_; }
+  // The exposure of a state of a grid with this resolution (RiskState::exposure).
+  double exposure_for_step(double step) const { return step / calibration_step_; }
   // Indices of the elements of one category, in model order.
   const std::vector<std::size_t>& elements_in(RiskCategory category) const;
   // The most trailing states any element of `category` reads (0 when it has none).
@@ -79,6 +86,7 @@ class RiskModel {
 
   std::vector<std::unique_ptr<RiskElement>> elements_;
   std::array<std::vector<std::size_t>, 3> by_category_;
+  double calibration_step_ = RiskConfig{}.calibration_step;
 };
 
 }  // namespace tava

@@ -52,6 +52,8 @@ struct SimConfig {
                                      // below this in flight, metres
   double release_angle = 0.05;       // a contact releases once its bend has opened past
                                      // straight by this much, rad (about 3 degrees)
+  double min_wrap_time = 0.5;        // and only after it has been wrapped this long, seconds:
+                                     // a UAV hovering on the wrap line does not chatter
   double max_length_release = 0.05;  // an at-max-length episode ends once the tether is this
                                      // far below the reel's length, metres
   double gimbal_min_pitch = -1.5707963267948966;  // lowest gimbal pitch (straight down), rad
@@ -114,6 +116,7 @@ class TetheredUavSim final : public TetheredVehicle {
     int edge_axis = -1;        // the axis of the edge it may slide along; -1: it stays put
     double edge_low = 0.0;     // the edge's extent along that axis, world coordinates
     double edge_high = 0.0;
+    double formed_at = 0.0;  // simulated time the contact formed, seconds
   };
 
   void step_physics();

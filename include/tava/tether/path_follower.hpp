@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,25 @@
 
 namespace tava {
 
+// The straight obstacle edge a planned contact lies on, from one end to the other: a taut
+// tether slides along it (cited-methods §2.5 names the sliding as an error cause).
+struct ContactEdge {
+  Vec3 low = Vec3::Zero();
+  Vec3 high = Vec3::Zero();
+};
+// The edge of a planned contact, or nothing where it cannot slide (a corner, an unknown edge).
+using ContactEdgeLookup = std::function<std::optional<ContactEdge>(const ContactPoint&)>;
+
+// Contact feedback: each tick the contacts of the stack are moved along their edges to where
+// a taut frictionless tether would lie given the measured direction of the free segment, and
+// the UAV is localized from there (docs/architecture.md, "Tether-based localization").
+struct ContactFeedbackConfig {
+  ContactEdgeLookup edge;       // empty: contacts stay where they were planned
+  int max_sweeps = 200;         // Gauss-Seidel sweeps over the contacts, at most
+  double tolerance = 1e-7;      // m: they stop once no contact moves farther in a sweep
+  double min_edge_sine = 0.05;  // a free segment closer to parallel with the edge gives no fix
+};
+
 struct PathFollowerConfig {
   PrimitiveKind primitive = PrimitiveKind::kPosition;             // which motion primitive flies
   LocalizationModel localization = LocalizationModel::kCatenary;  // how position is estimated
@@ -25,6 +46,7 @@ struct PathFollowerConfig {
   PositionControlConfig position;
   VelocityControlConfig velocity;
   ViewControlConfig view;
+  ContactFeedbackConfig contact_feedback;
 };
 
 struct FollowerCommand {
@@ -39,6 +61,7 @@ struct FollowerStatus {
   std::string hold_reason;             // why, when holding
   Vec3 estimate = Vec3::Zero();        // localized position (last good one when holding)
   std::size_t contact_count = 0;       // contacts on the follower's stack
+  double contact_shift = 0.0;          // m: how far feedback moved the active anchor from its plan
   bool used_position_in_cone = false;  // the composite switched to position control this tick
 };
 
@@ -57,7 +80,11 @@ class PathFollower {
   FollowerCommand tick(const TetherReading& reading, const ViewAngles& view, double dt);
 
   const FollowerStatus& status() const { return status_; }
+  // The planned stack of the waypoint being flown to.
   const ContactStack& stack() const { return stack_; }
+  // The stack the UAV was last localized with: the planned one, or its deepest prefix the
+  // reading reaches, with the contacts moved by feedback.
+  const ContactStack& anchored_stack() const { return anchored_; }
   const std::vector<PlannedWaypoint>& path() const { return path_; }
 
  private:
@@ -66,9 +93,11 @@ class PathFollower {
   bool sync_stack(const PlannedWaypoint& waypoint);
   FollowerCommand hold(const char* reason);
   // The position from a reading with the follower's stack or, when the reading is shorter
-  // than its static length, with the deepest prefix of it the reading reaches; NaN when the
-  // reading is negative.
-  Vec3 locate(const TetherReading& reading) const;
+  // than its static length, with the deepest prefix of it the reading reaches, its contacts
+  // moved by feedback (kept in anchored_); NaN when the reading is negative.
+  Vec3 locate(const TetherReading& reading);
+  // `base` with each contact that has an edge moved to where a taut frictionless tether lies.
+  ContactStack reanchor(const ContactStack& base, const TetherReading& reading) const;
   TetherRateCommand tether_command(const TetherReading& reading, double dt);
 
   std::vector<PlannedWaypoint> path_;
@@ -76,6 +105,10 @@ class PathFollower {
   RateLimits limits_;
   PathFollowerConfig config_;
   ContactStack stack_;
+  ContactStack anchored_;       // what the UAV is localized with
+  ContactStack command_stack_;  // the planned stack with feedback: what the loops fly about
+  // The edge of every planned contact, per waypoint and stack entry (entry 0, the reel: none).
+  std::vector<std::vector<std::optional<ContactEdge>>> edges_;
   PositionPrimitive position_;
   bool position_in_use_ = false;  // position control ran last tick (else its state is stale)
   FollowerStatus status_;

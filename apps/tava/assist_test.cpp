@@ -1,0 +1,126 @@
+// `tava assist`: the mission in the simulator on a small room, its faults and its errors.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli_test_support.hpp"
+
+namespace {
+
+using tava::cli_test::CliTest;
+using tava::cli_test::CommandResult;
+using tava::cli_test::read_file;
+
+const std::string kSource = TAVA_SOURCE_DIR;
+
+// A 0.2 m room with a pillar the tether may wrap and a crate it may not, two tasks, and the
+// shipped viewpoint study: the planner runs in milliseconds.
+std::string room(double tether_length = 8.0) {
+  const std::string study = kSource + "/data/viewpoint-study";
+  return "name: assist-room\n"
+         "map:\n"
+         "  bounds: {min: [0, 0, -0.2], max: [5, 4, 2.4]}\n"
+         "  resolution: 0.2\n"
+         "  objects:\n"
+         "    - {name: floor, ground: {height: 0.0}}\n"
+         "    - {name: pillar, box: {center: [2.4, 2.0, 1.2], size: [0.4, 0.4, 2.4]},\n"
+         "       tether_contact: true}\n"
+         "    - {name: crate, box: {center: [3.8, 0.8, 0.3], size: [0.6, 0.6, 0.6]}}\n"
+         "ugv:\n"
+         "  position: [0.8, 2.0, 0.0]\n"
+         "  reel_offset: [0.0, 0.0, 0.2]\n"
+         "uav: {radius: 0.2, max_tether_length: " +
+         std::to_string(tether_length) +
+         "}\n"
+         "tasks:\n"
+         "  - {name: inspect, affordance: reachability, point: [3.6, 2.0, 0.3], heading_deg: 180}\n"
+         "  - {name: lift, affordance: manipulability, point: [3.8, 1.6, 0.3], heading_deg: 90}\n"
+         "viewpoint_study:\n"
+         "  viewpoints: " +
+         study + "/viewpoints.csv\n  trials: " + study + "/trials.csv\n";
+}
+
+TEST_F(CliTest, AssistServesATaskSequenceThenReturnsAndLands) {
+  const std::string scenario = write("room.yaml", room()).string();
+  const std::string figure = (work_ / "mission.svg").string();
+  const std::string command = "assist --scenario " + scenario +
+                              " --task inspect --task lift --viewpoint lift=3.4,1.2,1.4 --hold 2 "
+                              "--seed 2 --figure " +
+                              figure;
+  const CommandResult result = tava(command);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const nlohmann::json json = nlohmann::json::parse(result.out);
+  EXPECT_EQ(json["outcome"], "completed") << json["reason"];
+  EXPECT_TRUE(json["landed"].get<bool>());
+  EXPECT_EQ(json["tasks_served"], nlohmann::json::array({"inspect", "lift"}));
+  ASSERT_GE(json["legs"].size(), 3U);
+  EXPECT_EQ(json["legs"][0]["kind"], "transit");
+  EXPECT_EQ(json["legs"].back()["kind"], "return");
+  EXPECT_EQ(json["plans"].size(), 2U);
+  // The manual viewpoint is flown to, as the voxel holding it.
+  const nlohmann::json& lift = json["plans"][1]["viewpoint"];
+  EXPECT_EQ(lift["viewpoint"], "manual");
+  EXPECT_NEAR(lift["position"][0].get<double>(), 3.5, 1e-9);
+  EXPECT_NEAR(lift["position"][2].get<double>(), 1.3, 1e-9);
+  for (const nlohmann::json& leg : json["legs"]) {
+    EXPECT_EQ(leg["outcome"], "completed") << leg["kind"];
+    EXPECT_GT(leg["waypoints"].get<int>(), 0);
+  }
+  EXPECT_EQ(json["collisions"], 0);
+  EXPECT_EQ(json["contacts"]["forbidden"], 0);
+  EXPECT_EQ(json["events"].back()["kind"], "landed");
+  EXPECT_NE(read_file(figure).find("</svg>"), std::string::npos);
+  // Deterministic for a seed.
+  const CommandResult again = tava(command);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(nlohmann::json::parse(again.out)["log"], json["log"]);
+}
+
+TEST_F(CliTest, AssistReturnsAndLandsWhenTelemetryIsLost) {
+  const std::string scenario = write("room.yaml", room()).string();
+  const CommandResult result = tava("assist --scenario " + scenario +
+                                    " --task lift --viewpoint 3.4,1.2,1.4 --hold 2 --fault "
+                                    "lost-telemetry@6:5");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const nlohmann::json json = nlohmann::json::parse(result.out);
+  EXPECT_EQ(json["outcome"], "returned_on_fault");
+  EXPECT_NE(json["reason"].get<std::string>().find("inputs bad"), std::string::npos)
+      << json["reason"];
+  EXPECT_TRUE(json["landed"].get<bool>());
+  EXPECT_TRUE(json["tasks_served"].empty());
+  EXPECT_GT(json["telemetry_samples_lost"].get<int>(), 0);
+}
+
+TEST_F(CliTest, AssistErrors) {
+  const std::string scenario = write("room.yaml", room()).string();
+  const std::string base = "assist --scenario " + scenario + " --task inspect";
+  // Bad input (exit 3): an unknown task, a viewpoint off the map or inside an obstacle.
+  const CommandResult unknown = tava("assist --scenario " + scenario + " --task fly-away");
+  EXPECT_EQ(unknown.exit_code, 3);
+  EXPECT_NE(unknown.err.find("fly-away"), std::string::npos) << unknown.err;
+  const CommandResult outside = tava(base + " --viewpoint 9,1,1");
+  EXPECT_EQ(outside.exit_code, 3);
+  EXPECT_NE(outside.err.find("outside the map"), std::string::npos) << outside.err;
+  const CommandResult inside = tava(base + " --viewpoint 2.4,2.0,1.0");
+  EXPECT_EQ(inside.exit_code, 3);
+  EXPECT_NE(inside.err.find("radius"), std::string::npos) << inside.err;
+  // Usage (exit 2): malformed options, a viewpoint for a task not flown.
+  EXPECT_EQ(tava(base + " --viewpoint 1,2").exit_code, 2);
+  EXPECT_EQ(tava(base + " --viewpoint inspect=1,x,2").exit_code, 2);
+  EXPECT_EQ(tava(base + " --viewpoint lift=3.4,1.2,1.4").exit_code, 2);
+  EXPECT_EQ(tava(base + " --fault lost-telemetry@5").exit_code, 2);
+  EXPECT_EQ(tava(base + " --fault gremlins@5:1").exit_code, 2);
+  EXPECT_EQ(tava("assist --scenario " + scenario).exit_code, 2);
+  // No safe plan (exit 4): the viewpoint is beyond the tether's reach; the UAV stays home.
+  const std::string short_tether = write("short.yaml", room(1.5)).string();
+  const CommandResult unreachable =
+      tava("assist --scenario " + short_tether + " --task lift --viewpoint 3.4,1.2,1.4");
+  EXPECT_EQ(unreachable.exit_code, 4) << unreachable.err;
+  const nlohmann::json json = nlohmann::json::parse(unreachable.out);
+  EXPECT_EQ(json["outcome"], "partial");
+  EXPECT_FALSE(json["legs"][0]["planned"].get<bool>());
+  EXPECT_TRUE(json["landed"].get<bool>());
+}
+
+}  // namespace

@@ -1,0 +1,154 @@
+// `tava risk eval --scenario S --path P.txt [--out F.json]`: the formal risk of a given path
+// (cited-methods Eq 3.7), state by state and element by element, as the planner values its own
+// paths: the path checked as `tava fly` checks it, its tether contacts planned as `tava tether
+// contacts` plans them, each waypoint's quantities from the scenario's fields.
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <string>
+
+#include "cli_common.hpp"
+#include "path_check.hpp"
+#include "plan_pipeline.hpp"
+#include "tava/core/error.hpp"
+#include "tava/io/path_file.hpp"
+#include "tava/plan/task_planner.hpp"
+#include "tava/risk/risk_evaluator.hpp"
+#include "tava/tether/contact_planner.hpp"
+
+namespace tava::cli {
+
+void add_risk_eval(CLI::App& risk_command, CommandList& commands);
+
+namespace {
+
+struct RiskEvalOptions {
+  std::string scenario;
+  std::string path;
+  std::string out;
+  int max_contacts = ContactPlannerConfig{}.max_contacts;
+};
+
+const char* kind_name(ContactEvent::Kind kind) {
+  return kind == ContactEvent::Kind::kPush ? "push" : "pop";
+}
+
+nlohmann::json states_json(const std::vector<std::string>& names, const PathFile& path,
+                           const std::vector<RiskState>& states, const PathRisk& risk) {
+  nlohmann::json result = nlohmann::json::array();
+  for (std::size_t index = 0; index < states.size(); ++index) {
+    const RiskState& state = states[index];
+    const StateRisk& state_risk = risk.states[index];
+    nlohmann::json elements = nlohmann::json::object();
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      elements[names[k]] = state_risk.element_risk[k];
+    }
+    // +inf (no obstacle or wall in range) is written as null.
+    result.push_back({{"index", index},
+                      {"line", path.lines[index]},
+                      {"position", json_of(state.position)},
+                      {"clearance", state.clearance},
+                      {"visibility", state.visibility},
+                      {"tether_length", state.tether_length},
+                      {"contact_count", state.contact_count},
+                      {"anchor_elevation", state.anchor_elevation},
+                      {"exposure", state.exposure},
+                      {"element_risk", elements},
+                      {"state_risk", state_risk.state_risk}});
+  }
+  return result;
+}
+
+nlohmann::json contacts_json(const LoadedMap& loaded, const PathFile& path,
+                             const ContactPlan& plan) {
+  nlohmann::json events = nlohmann::json::array();
+  for (const ContactEvent& event : plan.events) {
+    events.push_back({{"kind", kind_name(event.kind)},
+                      {"waypoint", event.waypoint},
+                      {"line", path.lines[event.waypoint]},
+                      {"point", json_of(event.point)},
+                      {"object", loaded.map.object(event.object).name},
+                      {"depth", event.depth}});
+  }
+  return {{"max_contacts", plan.max_contact_count}, {"events", events}};
+}
+
+int run_risk_eval(const RiskEvalOptions& options) {
+  const auto clock = std::chrono::steady_clock::now();
+  const LoadedMap loaded = load_map(options.scenario);
+  // The file first: a malformed path fails before the fields are computed.
+  auto step = std::chrono::steady_clock::now();
+  const PathFile path = read_path(options.path);
+  const double read_ms = milliseconds_since(step);
+  const PlanningSetup setup(loaded);
+  step = std::chrono::steady_clock::now();
+  check_path(loaded, setup.inflated(), path, options.path);
+  const double check_ms = milliseconds_since(step);
+
+  step = std::chrono::steady_clock::now();
+  ContactPlannerConfig config;
+  config.max_contacts = options.max_contacts;
+  config.max_tether_length = loaded.scenario.uav.max_tether_length;
+  ContactPlan plan;
+  try {
+    plan = plan_contacts(loaded.map, loaded.scenario.ugv.reel_position(), path.waypoints, config);
+  } catch (const InfeasibleError& error) {
+    throw InfeasibleError(fmt::format("{}: {}", options.path, error.what()));
+  }
+  const double contacts_ms = milliseconds_since(step);
+
+  step = std::chrono::steady_clock::now();
+  const PlanningWorld world = setup.world();
+  const std::vector<RiskState> states = risk_states_of(world, plan);
+  const RiskModel& model = setup.risk_model();
+  const PathRisk risk = evaluate_path_risk(model, states);
+  const double risk_ms = milliseconds_since(step);
+  const std::vector<std::string> names = model.element_names();
+
+  const nlohmann::json result = {{"scenario", loaded.scenario.name},
+                                 {"path_file", options.path},
+                                 {"risk", risk.risk},
+                                 {"log_survival", risk.log_survival},
+                                 {"element_names", names},
+                                 {"states", states_json(names, path, states, risk)},
+                                 {"contacts", contacts_json(loaded, path, plan)},
+                                 {"timings_ms",
+                                  {{"load", loaded.load_ms},
+                                   {"build", loaded.build_ms},
+                                   {"read_path", read_ms},
+                                   {"fields", setup.fields_ms()},
+                                   {"check_path", check_ms},
+                                   {"plan_contacts", contacts_ms},
+                                   {"risk", risk_ms},
+                                   {"total", milliseconds_since(clock)}}}};
+  write_json(result, options.out);
+  std::size_t riskiest = 0;
+  for (std::size_t n = 1; n < risk.states.size(); ++n) {
+    if (risk.states[n].state_risk > risk.states[riskiest].state_risk) riskiest = n;
+  }
+  spdlog::info(
+      "{}: risk {:.4f} over {} states; riskiest state {} (line {}) at {:.4f}; {} contacts at "
+      "most",
+      options.path, risk.risk, states.size(), riskiest, path.lines[riskiest],
+      risk.states[riskiest].state_risk, plan.max_contact_count);
+  return 0;
+}
+
+}  // namespace
+
+void add_risk_eval(CLI::App& risk_command, CommandList& commands) {
+  auto options = std::make_shared<RiskEvalOptions>();
+  CLI::App* command = risk_command.add_subcommand(
+      "eval", "the formal risk of a waypoint path, per state and per element");
+  command->add_option("--scenario", options->scenario, "scenario file (YAML)")->required();
+  command->add_option("--path", options->path, "waypoint file, one 'x y z' per line")->required();
+  command->add_option("--out", options->out, "JSON result file (default: stdout)");
+  command
+      ->add_option("--max-contacts", options->max_contacts,
+                   "a path that needs more contacts at once is infeasible")
+      ->check(CLI::NonNegativeNumber);
+  commands.push_back({command, [options] { return run_risk_eval(*options); }});
+}
+
+}  // namespace tava::cli

@@ -1,0 +1,209 @@
+#include "tava/assist/mission.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "tava/core/error.hpp"
+#include "tava/map/primitives.hpp"
+#include "tava/sim/fault_injection.hpp"
+#include "tava/sim/tethered_uav_sim.hpp"
+
+namespace tava {
+namespace {
+
+const Vec3 kReel(0.0, 0.0, 0.2);
+
+// A 10 × 8 × 4 m room at 0.1 m with a 0.4 m column at (2, 1.2) that allows tether contact.
+const VoxelMap& room() {
+  static const VoxelMap map = [] {
+    VoxelMap built(GridGeometry{Vec3(-3.0, -3.0, 0.0), 0.1, Index3(100, 80, 40)});
+    const ObjectId column = built.add_object({"column", {0, 0, 255}, true});
+    rasterize(BoxPrimitive{{2.0, 1.2, 2.0}, {0.4, 0.4, 4.0}, 0.0}, column, built);
+    return built;
+  }();
+  return map;
+}
+
+// Routes through fixed points per task (a stand-in for the risk-aware planner), with their
+// contacts planned by the tether module from the given start.
+class FixedRoutes final : public MissionPlanner {
+ public:
+  explicit FixedRoutes(std::map<std::string, std::vector<Vec3>> routes)
+      : routes_(std::move(routes)) {}
+  MissionRoute plan_to(const std::string& task, const Vec3& from) override {
+    starts.push_back(from);
+    const auto found = routes_.find(task);
+    if (found == routes_.end()) throw InfeasibleError("no route to " + task);
+    std::vector<Vec3> points{from};
+    points.insert(points.end(), found->second.begin(), found->second.end());
+    MissionRoute route;
+    route.waypoints = plan_contacts(room(), kReel, points).waypoints;
+    route.viewpoint = points.back();
+    route.task_point = points.back() + Vec3(1.0, 0.0, -0.5);
+    return route;
+  }
+  std::vector<Vec3> starts;
+
+ private:
+  std::map<std::string, std::vector<Vec3>> routes_;
+};
+
+struct Flight {
+  SimConfig sim_config;
+  TetheredUavSim sim;
+  MissionConfig config;
+  explicit Flight(double max_tether_length = 10.0)
+      : sim_config(make_sim_config()),
+        sim(room(), kReel, 0.3, max_tether_length, RateLimits{}, sim_config) {
+    config.hover_point = kReel + Vec3(0.0, 0.0, sim_config.take_off_height);
+    config.max_tether_length = max_tether_length;
+    config.view_hold_seconds = 3.0;
+    config.executor.follower.localization = LocalizationModel::kCatenary;
+  }
+  static SimConfig make_sim_config() {
+    SimConfig config;
+    config.seed = 3;
+    config.hover_wander = 0.05;
+    return config;
+  }
+};
+
+std::size_t legs_of_kind(const MissionReport& report, const std::string& kind) {
+  std::size_t count = 0;
+  for (const MissionLegReport& leg : report.legs) count += leg.kind == kind ? 1U : 0U;
+  return count;
+}
+
+TEST(MissionExecutive, ServesTwoTasksThenReturnsAndLands) {
+  Flight flight;
+  FixedRoutes planner({{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8)}},
+                       {"east", {Vec3(1.0, 1.0, 1.5), Vec3(1.0, -1.0, 1.5)}}});
+  MissionExecutive mission(flight.sim, planner, flight.config);
+  std::size_t ticks = 0;
+  const MissionReport report = mission.run(
+      {"north", "east"}, [&](std::size_t, const Telemetry&, const FollowerStatus&) { ++ticks; });
+  EXPECT_EQ(report.outcome, MissionOutcome::kCompleted) << report.reason;
+  EXPECT_EQ(report.tasks_served, (std::vector<std::string>{"north", "east"}));
+  EXPECT_TRUE(report.landed);
+  EXPECT_EQ(flight.sim.state(), FlightState::kPerched);
+  ASSERT_EQ(report.legs.size(), 3U);
+  EXPECT_EQ(report.legs[2].kind, "return");
+  // The second task is planned from where the first ended; the return ends at the hover point.
+  ASSERT_EQ(planner.starts.size(), 2U);
+  EXPECT_TRUE(planner.starts[0].isApprox(flight.config.hover_point));
+  EXPECT_TRUE(planner.starts[1].isApprox(Vec3(0.0, 2.0, 1.8)));
+  EXPECT_TRUE(report.legs[2].route.waypoints.back().position.isApprox(flight.config.hover_point));
+  EXPECT_GT(ticks, 100U);
+  for (const SimEvent& event : flight.sim.events()) {
+    EXPECT_NE(event.kind, SimEvent::Kind::kCollision) << event.time;
+  }
+}
+
+TEST(MissionExecutive, RelaxesContactsBeforeReplanningAndOnTheWayBack) {
+  Flight flight;
+  // Behind the column (seen from the reel) the tether wraps it; the next task starts from
+  // the last contact-free point, so the planner always plans from a straight tether.
+  FixedRoutes planner({{"behind", {Vec3(1.0, 0.3, 1.4), Vec3(2.6, 0.5, 1.4), Vec3(3.2, 2.0, 1.4)}},
+                       {"near", {Vec3(0.5, -1.0, 1.4)}}});
+  MissionExecutive mission(flight.sim, planner, flight.config);
+  const MissionReport report = mission.run({"behind", "near"});
+  ASSERT_EQ(report.outcome, MissionOutcome::kCompleted) << report.reason;
+  ASSERT_GE(report.legs.size(), 2U);
+  EXPECT_GT(report.legs[0].route.waypoints.back().contact_count(), 0U);
+  EXPECT_EQ(legs_of_kind(report, "retrace"), 1U);
+  EXPECT_EQ(report.legs[1].kind, "retrace");
+  EXPECT_EQ(report.legs[1].route.waypoints.back().contact_count(), 0U);
+  ASSERT_EQ(planner.starts.size(), 2U);
+  EXPECT_TRUE(planner.starts[1].isApprox(report.legs[1].route.waypoints.back().position));
+  EXPECT_TRUE(report.landed);
+  EXPECT_TRUE(flight.sim.tether_contacts().empty());
+}
+
+TEST(MissionExecutive, ATaskWithoutAPlanIsSkippedAndReported) {
+  Flight flight;
+  FixedRoutes planner({{"north", {Vec3(0.0, 1.5, 1.5)}}});
+  MissionExecutive mission(flight.sim, planner, flight.config);
+  const MissionReport report = mission.run({"nowhere", "north"});
+  EXPECT_EQ(report.outcome, MissionOutcome::kPartial);
+  EXPECT_EQ(report.tasks_served, std::vector<std::string>{"north"});
+  ASSERT_FALSE(report.legs.empty());
+  EXPECT_FALSE(report.legs[0].planned);
+  EXPECT_NE(report.legs[0].reason.find("no route to nowhere"), std::string::npos);
+  EXPECT_TRUE(report.landed);
+}
+
+TEST(MissionExecutive, LostTelemetryMakesItHoldThenReturnAndLand) {
+  Flight flight;
+  // The link drops for 6 s during the transit; the executor holds, gives up after its 3 s.
+  FaultInjectingVehicle vehicle(flight.sim, {{20.0, 6.0}});
+  FixedRoutes planner({{"far", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 3.0, 1.5), Vec3(-2.0, 3.0, 1.5)}}});
+  MissionExecutive mission(vehicle, planner, flight.config);
+  const MissionReport report = mission.run({"far"});
+  EXPECT_EQ(report.outcome, MissionOutcome::kReturnedOnFault) << report.reason;
+  EXPECT_NE(report.reason.find("inputs bad"), std::string::npos) << report.reason;
+  EXPECT_TRUE(report.tasks_served.empty());
+  EXPECT_EQ(legs_of_kind(report, "return"), 1U);
+  EXPECT_TRUE(report.landed);
+  EXPECT_GT(vehicle.samples_lost(), 0U);
+}
+
+TEST(MissionExecutive, TheTetherLimitIsAFault) {
+  Flight flight(3.0);
+  FixedRoutes planner({{"too-far", {Vec3(0.0, 1.5, 1.5), Vec3(0.0, 3.5, 1.5)}}});
+  MissionExecutive mission(flight.sim, planner, flight.config);
+  const MissionReport report = mission.run({"too-far"});
+  EXPECT_EQ(report.outcome, MissionOutcome::kReturnedOnFault) << report.reason;
+  EXPECT_NE(report.reason.find("tether is at its limit"), std::string::npos) << report.reason;
+  EXPECT_TRUE(report.landed);
+}
+
+TEST(MissionExecutive, CollisionRiskIsAFault) {
+  Flight flight;
+  // A clearance function that reports an obstacle beyond y = 1 m.
+  flight.config.clearance_at = [](const Vec3& p) { return p.y() > 1.0 ? -0.5 : 1.0; };
+  FixedRoutes planner({{"north", {Vec3(0.0, 2.0, 1.5)}}});
+  MissionExecutive mission(flight.sim, planner, flight.config);
+  const MissionReport report = mission.run({"north"});
+  EXPECT_EQ(report.outcome, MissionOutcome::kReturnedOnFault) << report.reason;
+  EXPECT_NE(report.reason.find("collision risk"), std::string::npos) << report.reason;
+  EXPECT_TRUE(report.landed);
+}
+
+// A vehicle that never leaves the platform.
+class GroundedVehicle final : public TetheredVehicle {
+ public:
+  Telemetry wait_for_telemetry() override {
+    time_ += 0.05;
+    Telemetry telemetry;
+    telemetry.time = time_;
+    return telemetry;
+  }
+  void send(const VehicleCommand&) override {}
+  void take_off() override {}
+  void land() override {}
+  void motor_stop() override {}
+  const RateLimits& limits() const override { return limits_; }
+  double telemetry_period() const override { return 0.05; }
+
+ private:
+  RateLimits limits_;
+  double time_ = 0.0;
+};
+
+TEST(MissionExecutive, AFailedTakeOffEndsTheMission) {
+  GroundedVehicle vehicle;
+  FixedRoutes planner({{"north", {Vec3(0.0, 1.5, 1.5)}}});
+  MissionConfig config;
+  config.executor.take_off_timeout = 2.0;
+  MissionExecutive mission(vehicle, planner, config);
+  const MissionReport report = mission.run({"north"});
+  EXPECT_EQ(report.outcome, MissionOutcome::kNotFlying);
+  EXPECT_TRUE(planner.starts.empty());
+  EXPECT_NE(report.reason.find("take-off"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tava

@@ -1,0 +1,43 @@
+#include "tava/tether/contact_edge.hpp"
+
+#include <gtest/gtest.h>
+
+namespace tava {
+namespace {
+
+// A 0.5 x 0.5 x 1.5 m box on a 0.1 m grid, voxels [5, 10) x [5, 10) x [0, 15).
+struct BoxMap {
+  VoxelMap map{GridGeometry{Vec3::Zero(), 0.1, Index3(20, 20, 20)}};
+  ObjectId box = map.add_object({"box", {1, 2, 3}, true});
+  BoxMap() {
+    for (int i = 5; i < 10; ++i)
+      for (int j = 5; j < 10; ++j)
+        for (int k = 0; k < 15; ++k) map.set(Index3(i, j, k), box);
+  }
+};
+
+TEST(ContactEdge, AContactBesideAVerticalEdgeSlidesAlongTheWholeEdge) {
+  const BoxMap world;
+  const ContactPoint contact{Vec3(0.498, 0.498, 0.73), world.box};
+  const std::optional<ContactEdge> edge = contact_edge_in(world.map, contact);
+  ASSERT_TRUE(edge.has_value());
+  EXPECT_TRUE(edge->low.isApprox(Vec3(0.498, 0.498, 0.0)));
+  EXPECT_TRUE(edge->high.isApprox(Vec3(0.498, 0.498, 1.5)));
+  // The far top edge runs along x.
+  const std::optional<ContactEdge> top =
+      contact_edge_in(world.map, ContactPoint{Vec3(0.77, 1.002, 1.502), world.box});
+  ASSERT_TRUE(top.has_value());
+  EXPECT_TRUE(top->low.isApprox(Vec3(0.5, 1.002, 1.502)));
+  EXPECT_TRUE(top->high.isApprox(Vec3(1.0, 1.002, 1.502)));
+}
+
+TEST(ContactEdge, FacesCornersAndOtherObjectsHaveNoEdge) {
+  const BoxMap world;
+  EXPECT_FALSE(contact_edge_in(world.map, {Vec3(0.498, 0.73, 0.73), world.box}));    // a face
+  EXPECT_FALSE(contact_edge_in(world.map, {Vec3(0.498, 0.498, 1.502), world.box}));  // a corner
+  EXPECT_FALSE(contact_edge_in(world.map, {Vec3(0.498, 0.498, 0.73), kFreeSpace}));  // not it
+  EXPECT_FALSE(contact_edge_in(world.map, {Vec3(1.3, 1.3, 0.73), world.box}));       // in air
+}
+
+}  // namespace
+}  // namespace tava
