@@ -64,6 +64,10 @@ ROWS = [
     ("min-risk field", "indoor scenario at 0.1 m, 27 components, all elements, tether label, 1 thread",
      "BM_MinRiskFieldIndoor/iterations:2", "BM_PlainDijkstraIndoor", "time", "≤ 3 s (aim 1 s)",
      lambda ratio, fast: fast <= 3.0),
+    ("min-risk field, first version", "the same field by the first version of the search (kept as "
+     "the reference)", "BM_MinRiskFieldIndoor/iterations:2",
+     "BM_MinRiskFieldIndoorReference/iterations:1", "time", "(speed-up over the first version)",
+     None),
     # The simulator: metric "rtf" gives its real_time_factor counter (simulated s per wall s).
     ("simulator, hover", "iros-column, take-off and 60 s of hover, default SimConfig",
      "BM_SimHover60s/real_time", None, "rtf", "≫ 100× real time",
