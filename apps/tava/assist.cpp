@@ -39,6 +39,7 @@ struct AssistOptions {
   double view_hold = MissionConfig{}.view_hold_seconds;
   double hover_wander = SimConfig{}.hover_wander;
   double plausibility_margin = 1.0;
+  LocalizationModel localization = LocalizationModel::kCatenary;
 };
 
 // "[TASK=]x,y,z": a manual viewpoint for TASK, or for the first task.
@@ -239,6 +240,7 @@ int run_assist(const AssistOptions& options) {
   config.hover_point = setup.default_start();
   config.max_tether_length = scenario.uav.max_tether_length;
   config.view_hold_seconds = options.view_hold;
+  config.executor.follower.localization = options.localization;
   config.executor.estimate_plausible =
       plausible_estimate_rule(loaded.map, options.plausibility_margin);
   config.executor.follower.contact_feedback.edge = [&loaded](const ContactPoint& contact) {
@@ -292,6 +294,8 @@ int run_assist(const AssistOptions& options) {
       {"scenario", scenario.name},
       {"tasks", options.tasks},
       {"seed", options.seed},
+      {"localization",
+       options.localization == LocalizationModel::kCatenary ? "catenary" : "straight"},
       {"outcome", to_string(report.outcome)},
       {"reason", report.reason},
       {"landed", report.landed},
@@ -356,6 +360,10 @@ void add_assist(CLI::App& app, CommandList& commands) {
       ->add_option("--hover-wander", options->hover_wander,
                    "hover disturbance, per-axis std. dev. in metres")
       ->check(CLI::Range(0.0, 2.0));
+  const std::map<std::string, LocalizationModel> models = {
+      {"catenary", LocalizationModel::kCatenary}, {"straight", LocalizationModel::kStraight}};
+  command->add_option("--localization", options->localization, "localization model")
+      ->transform(CLI::CheckedTransformer(models, CLI::ignore_case));
   command->add_option("--fault", options->faults,
                       "inject a fault: lost-telemetry@START:DURATION (seconds; repeatable)");
   command

@@ -93,6 +93,7 @@ class MissionRun {
                             leg.route.viewpoint.y(), leg.route.viewpoint.z(), leg.route.risk));
       look_at = leg.route.task_point;
       outbound_ = true;
+      close_since_ = std::nan("");  // a new leg starts its collision-risk clock afresh
       leg.execution = executor_.follow(leg.route.waypoints, look_at, config_.view_hold_seconds,
                                        observer_for(report_.legs.size()));
       outbound_ = false;

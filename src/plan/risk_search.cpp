@@ -121,10 +121,19 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
   field.parent_[start_slot] = static_cast<std::uint32_t>(start_slot);
   open.push(start_cost, start_component);
 
+  // With a settle hook: which voxels were settled, and the cost at which it asked to stop.
+  const bool watch_settled = static_cast<bool>(config.on_settled);
+  std::vector<std::uint8_t> settled(watch_settled ? voxel_count : 0, 0);
+  bool stopping = false;
+  double stop_cost = kUnreached;
+
   double* const slot_cost = field.cost_.data();
   while (!open.empty()) {
     const plan_detail::RadixHeap::Entry top = open.pop();
     const double cost = top.cost;
+    // Stopping: every component of cost <= stop_cost is expanded, so each settled voxel's
+    // components of its minimum cost are all final and its best one is the full field's.
+    if (stopping && cost > stop_cost) break;
     const std::uint32_t component = top.component;
     const std::size_t voxel = component / kComponents;
     const auto incoming = static_cast<std::size_t>(component % kComponents);
@@ -137,6 +146,13 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
       const std::uint32_t bit = 1U << static_cast<unsigned>(incoming);
       if ((targets & bit) == 0) continue;  // expanded already: a stale entry
       targets &= ~bit;
+    }
+    if (watch_settled && settled[voxel] == 0) {
+      settled[voxel] = 1;
+      if (!stopping && !config.on_settled(voxel, cost)) {
+        stopping = true;
+        stop_cost = cost;
+      }
     }
     ++field.expanded_;
     const std::uint32_t node = top.payload;  // field.anchor_[slot], without the memory access
@@ -163,6 +179,16 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
     }
   }
 
+  if (stopping) {
+    // The components not expanded may hold tentative costs: forget them, so the field
+    // reports the voxels not settled as unreachable rather than with a wrong risk.
+    for (std::size_t from = 0; from < voxel_count; ++from) {
+      for (std::uint32_t moves = open_targets[from]; moves != 0; moves &= moves - 1) {
+        slot_cost[from * kComponents + static_cast<std::size_t>(std::countr_zero(moves))] =
+            kUnreached;
+      }
+    }
+  }
   field.anchors_ = labels.release_nodes();
   return field;
 }

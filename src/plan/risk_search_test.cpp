@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -206,6 +207,69 @@ TEST(RiskSearch, StartInAnObstacleIsInfeasible) {
   EXPECT_THROW(compute_risk_field(world.map, world.free, start, start, costs), InfeasibleError);
   EXPECT_THROW(compute_risk_field(world.map, world.free, start, Vec3(-5, 0, 0), costs),
                InfeasibleError);
+}
+
+// A search stopped by its settle hook keeps what it settled exactly as the full field has it
+// (risk and path, ties included) and reports every other voxel unreachable.
+TEST(RiskSearch, StoppedSearchReportsOnlySettledVoxels) {
+  auto rng = make_rng(31);
+  for (int trial = 0; trial < 8; ++trial) {
+    TinyWorld world = random_world(Index3(7, 6, 3), 12, rng);
+    world.map.set(std::size_t{0}, kFreeSpace);
+    world.free.blocked[0] = 0;
+    const std::size_t voxels = world.map.geometry().voxel_count();
+    // Odd trials: one locale risk everywhere, so many paths tie exactly.
+    const std::vector<double> locale =
+        trial % 2 == 0 ? random_locale(voxels, rng) : std::vector<double>(voxels, 0.01);
+    const TestCosts costs(locale, 0.01, 0.03);
+    const Vec3 start = world.map.geometry().center(Index3::Zero());
+    const RiskField full = compute_risk_field(world.map, world.free, start, start, costs);
+    const std::size_t stop_after = 5 + static_cast<std::size_t>(trial) * 7;
+    std::vector<int> calls(voxels, 0);
+    double last_cost = 0.0;
+    RiskSearchConfig config;
+    config.on_settled = [&](std::size_t voxel, double cost) {
+      ++calls[voxel];
+      EXPECT_GE(cost, last_cost);
+      last_cost = cost;
+      EXPECT_EQ(-std::expm1(-cost), *full.risk_at(world.map.geometry().voxel_of_index(voxel)));
+      return std::count(calls.begin(), calls.end(), 1) < static_cast<long>(stop_after);
+    };
+    const RiskField stopped =
+        compute_risk_field(world.map, world.free, start, start, costs, config);
+    EXPECT_EQ(std::count(calls.begin(), calls.end(), 1), static_cast<long>(stop_after));
+    EXPECT_EQ(std::count_if(calls.begin(), calls.end(), [](int n) { return n > 1; }), 0);
+    std::size_t settled = 0;
+    for (std::size_t index = 0; index < voxels; ++index) {
+      const Index3 voxel = world.map.geometry().voxel_of_index(index);
+      const std::optional<double> risk = stopped.risk_at(voxel);
+      if (calls[index] != 0) {
+        EXPECT_TRUE(risk.has_value()) << "trial " << trial << " " << index;
+      }
+      if (!risk) {
+        EXPECT_TRUE(stopped.path_to(voxel).empty());
+        continue;
+      }
+      ++settled;
+      // Settled after the stop only at the stopping cost (the ties the search finishes).
+      if (calls[index] == 0) {
+        EXPECT_EQ(*risk, -std::expm1(-last_cost));
+      }
+      EXPECT_EQ(*risk, *full.risk_at(voxel)) << "trial " << trial << " voxel " << index;
+      const std::vector<FieldState> path = stopped.path_to(voxel);
+      const std::vector<FieldState> expected = full.path_to(voxel);
+      ASSERT_EQ(path.size(), expected.size()) << "trial " << trial << " voxel " << index;
+      for (std::size_t n = 0; n < path.size(); ++n) {
+        EXPECT_EQ(path[n].voxel, expected[n].voxel);
+        EXPECT_EQ(path[n].incoming_move, expected[n].incoming_move);
+        EXPECT_EQ(path[n].risk, expected[n].risk);
+      }
+    }
+    EXPECT_EQ(stopped.reached_voxel_count(), settled);
+    EXPECT_GE(settled, stop_after);
+    EXPECT_LT(settled, full.reached_voxel_count()) << "trial " << trial;
+    EXPECT_LT(stopped.expanded_count(), full.expanded_count());
+  }
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "early_stop.hpp"
 #include "tava/core/error.hpp"
 #include "tava/core/stopwatch.hpp"
 #include "tava/map/ray_cast.hpp"
@@ -89,6 +90,20 @@ TaskPlan plan_task(const PlanningWorld& world, const RiskModel& model, const Vec
   search.contacts.max_tether_length =
       std::min(search.contacts.max_tether_length, world.max_tether_length);
   const RiskStepCosts costs(model, world.distance, world.visibility, world.uav_radius);
+  // Stop the search once no candidate it has not settled can enter the ranking: the choices
+  // are those of the full field (early_stop.hpp).
+  plan_detail::ViewpointEarlyStop early_stop(world.free, candidates, config.selection);
+  if (early_stop.enabled()) {
+    if (search.on_settled) {
+      search.on_settled = [&early_stop, caller = search.on_settled](std::size_t voxel,
+                                                                    double cost) {
+        const bool caller_goes_on = caller(voxel, cost);
+        return early_stop.on_settled(voxel, cost) && caller_goes_on;
+      };
+    } else {
+      search.on_settled = early_stop.hook();
+    }
+  }
   auto clock = std::chrono::steady_clock::now();
   const RiskField field =
       compute_risk_field(world.map, world.free, world.reel, start, costs, search);

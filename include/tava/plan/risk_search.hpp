@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -48,6 +49,12 @@ struct RiskSearchConfig {
   bool traverse_aware = true;     // carry the tether label; false: a straight tether from the reel
   ContactPlannerConfig contacts;  // graze tolerance, offset, max contacts, max tether length
   double max_risk = 0.999;        // states whose path risk would exceed this are not expanded
+  // Called once per voxel when its minimum cost, -log(1 - risk), is settled (the first of its
+  // components is popped; none is cheaper). Returning false stops the search: it still
+  // expands the components of that same cost, so ties resolve as in the full field, and then
+  // the field reports only the voxels settled so far (the others unreachable). Empty: the
+  // full field.
+  std::function<bool(std::size_t voxel, double cost)> on_settled;
 };
 
 // A state on a path out of the field, with the tether it has there.

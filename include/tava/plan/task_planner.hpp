@@ -40,6 +40,8 @@ struct TaskPlan {
   ContactPlan contacts;                       // the path's waypoints with their contact stacks
   PathRisk breakdown;                         // per state, per element
   std::vector<std::string> element_names;     // the breakdown's columns
+  // Of the search, which stops once no candidate it has not settled can enter the ranking
+  // (reward at the destination): the choices are the full field's, the counts smaller.
   std::size_t expanded_states = 0;
   std::size_t reached_voxels = 0;
   double field_ms = 0.0;  // the min-risk field
