@@ -32,7 +32,7 @@ RUNS = (
      ["--task", "inspect-car-1", "--viewpoint", "15.38,5.88,3.88", "--task", "insert-car-2"],
      "a manual viewpoint above car 1, then car 2's window by utility; contacts forbidden"),
     ("staircase", "staircase", ["--task", "drop-sensor"],
-     "the two-viewpoint choice of the dissertation, by utility"),
+     "drop-sensor by utility (the dissertation's two-viewpoint choice is a worked-example test)"),
     ("indoor, telemetry lost", "indoor-mockup",
      ["--task", "grasp-sensor", "--viewpoint", "4.95,2.25,1.55", "--fault",
       "lost-telemetry@12:6"],
