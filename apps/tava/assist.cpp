@@ -223,7 +223,7 @@ int run_assist(const AssistOptions& options) {
   for (const std::string& text : options.viewpoints) {
     const auto [task, point] = parse_viewpoint(text, options.tasks.front());
     if (std::find(options.tasks.begin(), options.tasks.end(), task) == options.tasks.end()) {
-      throw UsageError("--viewpoint '" + text + "': '" + task + "' is not one of the --task");
+      throw UsageError(fmt::format("--viewpoint '{}': '{}' is not one of the --task", text, task));
     }
     // Checked before anything flies: a bad viewpoint is bad input, not a mission fault.
     setup.manual_view(find_task_or_fail(scenario, task), point, "--viewpoint");

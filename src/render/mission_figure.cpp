@@ -226,8 +226,9 @@ void check_input(const MissionFigureInput& input, const MissionFigureConfig& con
   check_finite(input.reel, "the reel");
   for (const MissionLeg& leg : input.legs) {
     for (const auto* points : {&leg.waypoints, &leg.contacts, &leg.trajectory, &leg.tether}) {
-      for (const Vec3& point : *points)
+      for (const Vec3& point : *points) {
         check_finite(point, fmt::format("a point of leg '{}'", leg.label));
+      }
     }
     if (leg.has_viewpoint) {
       check_finite(leg.viewpoint, fmt::format("the viewpoint of leg '{}'", leg.label));
@@ -398,6 +399,7 @@ std::vector<std::array<double, 2>> place_task_names(const std::vector<TaskMark>&
   constexpr double kAscent = kTaskNameAscent * kTaskNameFontSize;
   constexpr double kDescent = kTaskNameDescent * kTaskNameFontSize;
   std::vector<PageBox> taken;
+  taken.reserve(2 * tasks.size());  // the stars, then the names placed
   for (const TaskMark& task : tasks) {
     taken.push_back({task.x - kTaskOuterRadius, task.y - kTaskOuterRadius,
                      task.x + kTaskOuterRadius, task.y + kTaskOuterRadius});
