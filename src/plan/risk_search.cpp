@@ -9,6 +9,7 @@
 
 #include "allowed_moves.hpp"
 #include "radix_heap.hpp"
+#include "search_inputs.hpp"
 #include "tava/core/error.hpp"
 #include "tether_label.hpp"
 
@@ -65,22 +66,11 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
                           const Vec3& start, const StepCostModel& costs,
                           const RiskSearchConfig& config) {
   const GridGeometry& geometry = map.geometry();
-  if (free.geometry.dims != geometry.dims || free.blocked.size() != geometry.voxel_count()) {
-    throw std::invalid_argument("compute_risk_field: the free mask is not on the map's grid");
-  }
-  const std::optional<Index3> start_voxel = geometry.voxel_containing(start);
-  if (!start_voxel) throw InfeasibleError("the start lies outside the map");
-  const std::size_t start_index = geometry.index(*start_voxel);
-  if (free.blocked[start_index] != 0) {
-    throw InfeasibleError("the start lies in an obstacle or within the UAV's radius of one");
-  }
-
+  const std::size_t start_index =
+      plan_detail::checked_start_index(map, free, start, "compute_risk_field");
   const std::size_t voxel_count = geometry.voxel_count();
   // Locale and action terms do not depend on the path: compute them once.
-  std::vector<double> locale(voxel_count, kUnreached);
-  for (std::size_t index = 0; index < voxel_count; ++index) {
-    if (free.blocked[index] == 0) locale[index] = costs.locale_cost(index);
-  }
+  const std::vector<double> locale = plan_detail::locale_costs(free, costs);
   std::array<std::array<double, kMoveCount>, kComponents> action{};
   for (int previous = 0; previous < kComponents; ++previous) {
     for (int move = 0; move < kMoveCount; ++move) {
@@ -100,7 +90,7 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
   const std::size_t component_count = voxel_count * kComponents;
   RiskField field;
   field.geometry_ = geometry;
-  field.start_ = *start_voxel;
+  field.start_ = geometry.voxel_of_index(start_index);
   field.cost_.assign(component_count, kUnreached);
   field.parent_.assign(component_count, 0);
   field.anchor_.assign(component_count, 0);

@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "allowed_moves.hpp"
+#include "search_inputs.hpp"
 #include "tava/core/error.hpp"
 #include "tava/core/tether_coordinates.hpp"
 #include "tava/map/ray_cast.hpp"
@@ -113,21 +114,11 @@ ReferenceField reference_risk_field(const VoxelMap& map, const InflatedMask& fre
                                     const Vec3& start, const StepCostModel& costs,
                                     const RiskSearchConfig& config) {
   const GridGeometry& geometry = map.geometry();
-  if (free.geometry.dims != geometry.dims || free.blocked.size() != geometry.voxel_count()) {
-    throw std::invalid_argument("reference_risk_field: the free mask is not on the map's grid");
-  }
-  const std::optional<Index3> start_voxel = geometry.voxel_containing(start);
-  if (!start_voxel) throw InfeasibleError("the start lies outside the map");
-  const std::size_t start_index = geometry.index(*start_voxel);
-  if (free.blocked[start_index] != 0) {
-    throw InfeasibleError("the start lies in an obstacle or within the UAV's radius of one");
-  }
+  const std::size_t start_index =
+      plan_detail::checked_start_index(map, free, start, "reference_risk_field");
   const std::size_t voxel_count = geometry.voxel_count();
   // Locale and action terms do not depend on the path: computed once, as the first version did.
-  std::vector<double> locale(voxel_count, kUnreached);
-  for (std::size_t index = 0; index < voxel_count; ++index) {
-    if (free.blocked[index] == 0) locale[index] = costs.locale_cost(index);
-  }
+  const std::vector<double> locale = plan_detail::locale_costs(free, costs);
   std::vector<double> action(static_cast<std::size_t>(kComponents * kMoveCount));
   for (int previous = 0; previous < kComponents; ++previous) {
     for (int move = 0; move < kMoveCount; ++move) {
