@@ -48,7 +48,10 @@ const IndoorWorld& indoor() {
   return world;
 }
 
-void BM_MinRiskFieldIndoor(benchmark::State& state) {
+// Times one min-risk search over the indoor world with all elements; `search` runs it and
+// returns the number of components it expanded.
+template <typename Search>
+void time_min_risk_field(benchmark::State& state, const Search& search) {
   const IndoorWorld& world = indoor();
   const RiskModel model(world.scenario.risk);
   const RiskStepCosts costs(model, world.distance, world.visibility, world.scenario.uav.radius);
@@ -56,30 +59,30 @@ void BM_MinRiskFieldIndoor(benchmark::State& state) {
   config.contacts.max_tether_length = world.scenario.uav.max_tether_length;
   std::size_t expanded = 0;
   for (auto _ : state) {
-    const RiskField field = compute_risk_field(
-        world.map, world.free, world.scenario.ugv.reel_position(), world.start, costs, config);
-    expanded = field.expanded_count();
+    expanded = search(world, costs, config);
     benchmark::DoNotOptimize(expanded);
   }
   state.counters["expanded_states"] = static_cast<double>(expanded);
 }
+
+void BM_MinRiskFieldIndoor(benchmark::State& state) {
+  time_min_risk_field(state, [](const IndoorWorld& world, const RiskStepCosts& costs,
+                                const RiskSearchConfig& config) {
+    return compute_risk_field(world.map, world.free, world.scenario.ugv.reel_position(),
+                              world.start, costs, config)
+        .expanded_count();
+  });
+}
 BENCHMARK(BM_MinRiskFieldIndoor)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 void BM_MinRiskFieldIndoorReference(benchmark::State& state) {
-  const IndoorWorld& world = indoor();
-  const RiskModel model(world.scenario.risk);
-  const RiskStepCosts costs(model, world.distance, world.visibility, world.scenario.uav.radius);
-  RiskSearchConfig config;
-  config.contacts.max_tether_length = world.scenario.uav.max_tether_length;
-  std::size_t expanded = 0;
-  for (auto _ : state) {
-    const plan_detail::reference::ReferenceField field =
-        plan_detail::reference::reference_risk_field(
-            world.map, world.free, world.scenario.ugv.reel_position(), world.start, costs, config);
-    expanded = field.expanded;
-    benchmark::DoNotOptimize(expanded);
-  }
-  state.counters["expanded_states"] = static_cast<double>(expanded);
+  time_min_risk_field(state, [](const IndoorWorld& world, const RiskStepCosts& costs,
+                                const RiskSearchConfig& config) {
+    return plan_detail::reference::reference_risk_field(world.map, world.free,
+                                                        world.scenario.ugv.reel_position(),
+                                                        world.start, costs, config)
+        .expanded;
+  });
 }
 BENCHMARK(BM_MinRiskFieldIndoorReference)->Unit(benchmark::kMillisecond)->Iterations(1);
 
