@@ -37,9 +37,7 @@ struct AssistOptions {
   std::string figure;
   std::uint64_t seed = 1;
   double view_hold = MissionConfig{}.view_hold_seconds;
-  double hover_wander = SimConfig{}.hover_wander;
-  double plausibility_margin = 1.0;
-  LocalizationModel localization = LocalizationModel::kCatenary;
+  FlightOptions flight;  // localization, hover wander, tensions, plausibility margin
 };
 
 // "[TASK=]x,y,z": a manual viewpoint for TASK, or for the first task.
@@ -234,15 +232,13 @@ int run_assist(const AssistOptions& options) {
   const Vec3 reel = scenario.ugv.reel_position();
   TetheredUavSim sim(loaded.map, reel, scenario.uav.radius, scenario.uav.max_tether_length,
                      scenario.uav.rate_limits(),
-                     sim_config_for(scenario, options.seed, options.hover_wander, true));
+                     sim_config_for(scenario, options.seed, options.flight, true));
   FaultInjectingVehicle vehicle(sim, outages);
   MissionConfig config;
   config.hover_point = setup.default_start();
   config.max_tether_length = scenario.uav.max_tether_length;
   config.view_hold_seconds = options.view_hold;
-  config.executor.follower.localization = options.localization;
-  config.executor.estimate_plausible =
-      plausible_estimate_rule(loaded.map, options.plausibility_margin);
+  configure_executor(options.flight, loaded.map, config.executor);
   config.executor.follower.contact_feedback.edge = [&loaded](const ContactPoint& contact) {
     return contact_edge_in(loaded.map, contact);
   };
@@ -294,8 +290,7 @@ int run_assist(const AssistOptions& options) {
       {"scenario", scenario.name},
       {"tasks", options.tasks},
       {"seed", options.seed},
-      {"localization",
-       options.localization == LocalizationModel::kCatenary ? "catenary" : "straight"},
+      {"localization", localization_name(options.flight.localization)},
       {"outcome", to_string(report.outcome)},
       {"reason", report.reason},
       {"landed", report.landed},
@@ -356,20 +351,9 @@ void add_assist(CLI::App& app, CommandList& commands) {
       ->add_option("--hold", options->view_hold,
                    "seconds at each viewpoint with the camera on the task")
       ->check(CLI::Range(0.0, 3600.0));
-  command
-      ->add_option("--hover-wander", options->hover_wander,
-                   "hover disturbance, per-axis std. dev. in metres")
-      ->check(CLI::Range(0.0, 2.0));
-  const std::map<std::string, LocalizationModel> models = {
-      {"catenary", LocalizationModel::kCatenary}, {"straight", LocalizationModel::kStraight}};
-  command->add_option("--localization", options->localization, "localization model")
-      ->transform(CLI::CheckedTransformer(models, CLI::ignore_case));
   command->add_option("--fault", options->faults,
                       "inject a fault: lost-telemetry@START:DURATION (seconds; repeatable)");
-  command
-      ->add_option("--plausibility-margin", options->plausibility_margin,
-                   "hold when the estimate leaves the map by more than this, metres")
-      ->check(CLI::Range(0.0, 100.0));
+  add_flight_options(*command, options->flight);
   commands.push_back({command, [options] { return run_assist(*options); }});
 }
 

@@ -1,17 +1,72 @@
 #include "flight_setup.hpp"
 
+#include <CLI/CLI.hpp>
+#include <map>
 #include <optional>
+#include <string>
 
 namespace tava::cli {
 
-SimConfig sim_config_for(const Scenario& scenario, std::uint64_t seed, double hover_wander,
+namespace {
+
+const std::map<std::string, LocalizationModel>& localization_names() {
+  static const std::map<std::string, LocalizationModel> names = {
+      {"straight", LocalizationModel::kStraight},
+      {"catenary", LocalizationModel::kCatenary},
+      {"two-ended", LocalizationModel::kTwoEndedCatenary}};
+  return names;
+}
+
+}  // namespace
+
+void add_flight_options(CLI::App& command, FlightOptions& options) {
+  command
+      .add_option("--localization", options.localization,
+                  "localization model: two-ended (catenary through both ends, tension from "
+                  "the free-body diagram), catenary (the paper's half-catenary) or straight")
+      ->transform(CLI::CheckedTransformer(localization_names(), CLI::ignore_case));
+  command
+      .add_option("--hover-wander", options.hover_wander,
+                  "hover disturbance, per-axis std. dev. in metres")
+      ->check(CLI::Range(0.0, 2.0));
+  command
+      .add_option("--plausibility-margin", options.plausibility_margin,
+                  "hold when the estimate leaves the map by more than this, metres")
+      ->check(CLI::Range(0.0, 100.0));
+  command
+      .add_option("--sim-tension", options.sim_tension,
+                  "the simulated tether's horizontal tension, newtons")
+      ->check(CLI::Range(0.02, 5.0));
+  command
+      .add_option("--prior-tension", options.prior_tension,
+                  "the tension estimate's starting value, newtons")
+      ->check(CLI::Range(TensionEstimateConfig{}.min_tension, TensionEstimateConfig{}.max_tension));
+}
+
+const char* localization_name(LocalizationModel model) {
+  for (const auto& [name, value] : localization_names()) {
+    if (value == model) {
+      return name.c_str();
+    }
+  }
+  return "unknown";
+}
+
+SimConfig sim_config_for(const Scenario& scenario, std::uint64_t seed, const FlightOptions& options,
                          bool contact_slip) {
   SimConfig config;
   config.seed = seed;
-  config.hover_wander = hover_wander;
+  config.hover_wander = options.hover_wander;
+  config.horizontal_tension = options.sim_tension;
   config.contact_slip = contact_slip;
   config.take_off_height = scenario.uav.hover_height;
   return config;
+}
+
+void configure_executor(const FlightOptions& options, const VoxelMap& map, ExecutorConfig& config) {
+  config.follower.localization = options.localization;
+  config.tension.prior_tension = options.prior_tension;
+  config.estimate_plausible = plausible_estimate_rule(map, options.plausibility_margin);
 }
 
 std::function<bool(const Vec3&)> plausible_estimate_rule(const VoxelMap& map, double margin) {

@@ -1,19 +1,44 @@
-// What `tava fly` and `tava assist` share to fly in the simulator: the simulator as the
-// scenario describes it, and the executor's rule for an estimate that cannot be right.
+// What `tava fly` and `tava assist` share to fly in the simulator: their flight options, the
+// simulator as the scenario describes it, and the executor's localization, tension prior and
+// rule for an estimate that cannot be right.
 #pragma once
 
 #include <cstdint>
 #include <functional>
 
 #include "cli_common.hpp"
+#include "tava/assist/executor.hpp"
 #include "tava/sim/tethered_uav_sim.hpp"
+
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace tava::cli {
 
-// The simulator's settings for a scenario: seed, hover disturbance, contact slip, and the
-// scenario's hover height as the take-off height.
-SimConfig sim_config_for(const Scenario& scenario, std::uint64_t seed, double hover_wander,
+// The options both commands take (docs/formats.md, "tava fly").
+struct FlightOptions {
+  LocalizationModel localization = LocalizationModel::kTwoEndedCatenary;  // --localization
+  double hover_wander = SimConfig{}.hover_wander;                         // --hover-wander, metres
+  double plausibility_margin = 1.0;  // m beyond the map an estimate may lie before it is a fault
+  double sim_tension = SimConfig{}.horizontal_tension;  // --sim-tension: the simulated tether's
+                                                        // true horizontal tension, N
+  double prior_tension = TensionEstimateConfig{}.prior_tension;  // --prior-tension, N: the
+                                                                 // estimate's starting value
+};
+void add_flight_options(CLI::App& command, FlightOptions& options);
+
+// "straight", "catenary" (the paper's half-catenary) or "two-ended".
+const char* localization_name(LocalizationModel model);
+
+// The simulator's settings for a scenario: seed, hover disturbance, tether tension, contact
+// slip, and the scenario's hover height as the take-off height.
+SimConfig sim_config_for(const Scenario& scenario, std::uint64_t seed, const FlightOptions& options,
                          bool contact_slip);
+
+// The executor's localization model, tension prior and plausibility rule from the options.
+// `map` must outlive the executor.
+void configure_executor(const FlightOptions& options, const VoxelMap& map, ExecutorConfig& config);
 
 // Localization has failed when it puts the UAV inside an obstacle or more than `margin` metres
 // outside the map (beyond what sag, noise and wander explain near the map's sides). `map`

@@ -33,12 +33,10 @@ struct FlyOptions {
   std::string trace;
   std::string task;
   PrimitiveKind primitive = PrimitiveKind::kPosition;
-  LocalizationModel localization = LocalizationModel::kCatenary;
   std::uint64_t seed = 1;
   double hold = 0.0;
-  double hover_wander = SimConfig{}.hover_wander;
+  FlightOptions flight;  // localization, hover wander, tensions, plausibility margin
   double smoothness_step = 0.5;
-  double plausibility_margin = 1.0;  // m beyond the map an estimate may lie before it is a fault
   bool contact_slip = true;
   bool contact_feedback = true;  // the follower moves contacts along their edges
 };
@@ -79,20 +77,17 @@ int run_fly(const FlyOptions& options) {
   spdlog::info("planned {} waypoints: {} contact events, at most {} contacts at once",
                plan.waypoints.size(), plan.events.size(), plan.max_contact_count);
 
-  TetheredUavSim sim(
-      loaded.map, reel, scenario.uav.radius, scenario.uav.max_tether_length,
-      scenario.uav.rate_limits(),
-      sim_config_for(scenario, options.seed, options.hover_wander, options.contact_slip));
+  TetheredUavSim sim(loaded.map, reel, scenario.uav.radius, scenario.uav.max_tether_length,
+                     scenario.uav.rate_limits(),
+                     sim_config_for(scenario, options.seed, options.flight, options.contact_slip));
   ExecutorConfig executor_config;
   executor_config.follower.primitive = options.primitive;
-  executor_config.follower.localization = options.localization;
   if (options.contact_feedback) {
     executor_config.follower.contact_feedback.edge = [&loaded](const ContactPoint& contact) {
       return contact_edge_in(loaded.map, contact);
     };
   }
-  executor_config.estimate_plausible =
-      plausible_estimate_rule(loaded.map, options.plausibility_margin);
+  configure_executor(options.flight, loaded.map, executor_config);
   Executor executor(sim, executor_config);
 
   start = std::chrono::steady_clock::now();
@@ -102,7 +97,7 @@ int run_fly(const FlyOptions& options) {
     trace.open(options.trace, std::ios::trunc);
     if (!trace) throw std::runtime_error(options.trace + ": cannot write");
     trace << "time_s,true_x,true_y,true_z,estimate_x,estimate_y,estimate_z,waypoint,"
-             "planned_contacts,sim_contacts\n";
+             "planned_contacts,wrapped_contacts,sim_contacts\n";
   }
   const ExecutionResult take_off = executor.take_off();
   ExecutionResult flight = take_off;
@@ -125,10 +120,11 @@ int run_fly(const FlyOptions& options) {
       if (status.used_position_in_cone) ++record.cone_ticks;
       record.max_follower_contacts = std::max(record.max_follower_contacts, status.contact_count);
       if (trace.is_open()) {
-        trace << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{}\n",
+        trace << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{}\n",
                              telemetry.time, truth.x(), truth.y(), truth.z(), status.estimate.x(),
                              status.estimate.y(), status.estimate.z(), status.waypoint,
-                             status.contact_count, sim.tether_contacts().size());
+                             status.contact_count, status.wrapped_count,
+                             sim.tether_contacts().size());
       }
     };
     flight = executor.follow(plan.waypoints, view_target, options.hold, observe);
@@ -155,8 +151,11 @@ int run_fly(const FlyOptions& options) {
       {"path", options.path},
       {"waypoints", path.waypoints.size()},
       {"primitive", options.primitive == PrimitiveKind::kPosition ? "position" : "velocity"},
-      {"localization",
-       options.localization == LocalizationModel::kCatenary ? "catenary" : "straight"},
+      {"localization", localization_name(options.flight.localization)},
+      {"tension_n",
+       {{"simulated", options.flight.sim_tension},
+        {"estimated", executor.tension().horizontal_tension()},
+        {"samples", executor.tension().samples_used()}}},
       {"seed", options.seed},
       {"contact_feedback", options.contact_feedback},
       {"completed", flight.outcome == ExecutionOutcome::kCompleted},
@@ -214,28 +213,17 @@ void add_fly(CLI::App& app, CommandList& commands) {
                                                            {"velocity", PrimitiveKind::kVelocity}};
   command->add_option("--primitive", options->primitive, "motion primitive")
       ->transform(CLI::CheckedTransformer(primitives, CLI::ignore_case));
-  const std::map<std::string, LocalizationModel> models = {
-      {"catenary", LocalizationModel::kCatenary}, {"straight", LocalizationModel::kStraight}};
-  command->add_option("--localization", options->localization, "localization model")
-      ->transform(CLI::CheckedTransformer(models, CLI::ignore_case));
   command->add_option("--seed", options->seed, "simulator seed");
   command->add_option("--hold", options->hold, "seconds to hold at the last waypoint")
       ->check(CLI::Range(0.0, 3600.0));
-  command
-      ->add_option("--hover-wander", options->hover_wander,
-                   "hover disturbance, per-axis std. dev. in metres")
-      ->check(CLI::Range(0.0, 2.0));
   command->add_flag("!--no-slip", options->contact_slip, "contacts do not slip along edges");
   command->add_flag("!--no-contact-feedback", options->contact_feedback,
                     "localize from the planned contacts, not moved along their edges");
   command
-      ->add_option("--plausibility-margin", options->plausibility_margin,
-                   "hold when the estimate leaves the map by more than this, metres")
-      ->check(CLI::Range(0.0, 100.0));
-  command
       ->add_option("--smoothness-step", options->smoothness_step,
                    "resample the trajectory every this many metres for smoothness")
       ->check(CLI::Range(0.01, 10.0));
+  add_flight_options(*command, options->flight);
   commands.push_back({command, [options] { return run_fly(*options); }});
 }
 

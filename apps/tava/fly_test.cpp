@@ -27,7 +27,10 @@ TEST_F(CliTest, FlyReportsTheFlightAgainstGroundTruth) {
   EXPECT_EQ(json["waypoints"], 2);
   EXPECT_EQ(json["waypoints_reached"], 2);
   EXPECT_EQ(json["primitive"], "position");
-  EXPECT_EQ(json["localization"], "catenary");
+  EXPECT_EQ(json["localization"], "two-ended");
+  // The free-body estimate of the tension finds the simulator's (0.19 N by default).
+  EXPECT_NEAR(json["tension_n"]["estimated"].get<double>(), 0.19, 0.02);
+  EXPECT_GT(json["tension_n"]["samples"].get<int>(), 20);
   EXPECT_GT(json["duration_s"].get<double>(), 5.0);
   const double mean = json["cross_track_error_m"]["mean"].get<double>();
   EXPECT_GT(mean, 0.0);

@@ -36,7 +36,19 @@ VehicleCommand to_vehicle_command(const FollowerCommand& command) {
 }  // namespace
 
 Executor::Executor(TetheredVehicle& vehicle, const ExecutorConfig& config)
-    : vehicle_(vehicle), config_(config) {}
+    : vehicle_(vehicle), config_(config), tension_(config.tension) {}
+
+Telemetry Executor::next_telemetry() {
+  Telemetry telemetry = vehicle_.wait_for_telemetry();
+  // Only in flight does the lean balance the tether; perched, the attitude says nothing.
+  if (telemetry.state == FlightState::kFlying) {
+    const double dt = has_telemetry_ ? telemetry.time - last_telemetry_time_ : 0.0;
+    tension_.update(telemetry.attitude, telemetry.elevation, telemetry.azimuth, dt);
+  }
+  last_telemetry_time_ = telemetry.time;
+  has_telemetry_ = true;
+  return telemetry;
+}
 
 ExecutionResult Executor::take_off(const ExecutionObserver& observer) {
   return change_state([this] { vehicle_.take_off(); }, FlightState::kFlying, "take-off",
@@ -47,7 +59,7 @@ ExecutionResult Executor::change_state(const std::function<void()>& request, Fli
                                        const char* what, const char* goal, double timeout,
                                        const ExecutionObserver& observer) {
   ExecutionResult result;
-  Telemetry telemetry = vehicle_.wait_for_telemetry();
+  Telemetry telemetry = next_telemetry();
   result.start_time = telemetry.time;
   request();
   const FollowerStatus idle;
@@ -59,7 +71,7 @@ ExecutionResult Executor::change_state(const std::function<void()>& request, Fli
                                   to_string(telemetry.state));
       break;
     }
-    telemetry = vehicle_.wait_for_telemetry();
+    telemetry = next_telemetry();
     if (observer) observer(telemetry, idle);
   }
   result.end_time = telemetry.time;
@@ -70,7 +82,7 @@ ExecutionResult Executor::follow(const std::vector<PlannedWaypoint>& path, const
                                  double hold_seconds, const ExecutionObserver& observer) {
   PathFollower follower(path, view_target, vehicle_.limits(), config_.follower);
   ExecutionResult result;
-  Telemetry telemetry = vehicle_.wait_for_telemetry();
+  Telemetry telemetry = next_telemetry();
   result.start_time = telemetry.time;
   double previous_time = telemetry.time - vehicle_.telemetry_period();
   double finished_since = std::nan("");
@@ -87,7 +99,8 @@ ExecutionResult Executor::follow(const std::vector<PlannedWaypoint>& path, const
       return stop(ExecutionOutcome::kNotFlying,
                   fmt::format("the vehicle is {}, not flying", to_string(telemetry.state)));
     }
-    const TetherReading reading{telemetry.arc_length, telemetry.elevation, telemetry.azimuth};
+    const TetherReading reading{telemetry.arc_length, telemetry.elevation, telemetry.azimuth,
+                                tension_.catenary_parameter()};
     const ViewAngles view{yaw_of(telemetry.attitude), telemetry.gimbal_pitch};
     FollowerCommand command = follower.tick(reading, view, telemetry.time - previous_time);
     previous_time = telemetry.time;
@@ -140,13 +153,13 @@ ExecutionResult Executor::follow(const std::vector<PlannedWaypoint>& path, const
                   fmt::format("path not finished within {:.0f} s (at waypoint {} of {})",
                               config_.path_timeout, status.waypoint, path.size()));
     }
-    telemetry = vehicle_.wait_for_telemetry();
+    telemetry = next_telemetry();
   }
 }
 
 ExecutionResult Executor::hold(double seconds, const ExecutionObserver& observer) {
   ExecutionResult result;
-  Telemetry telemetry = vehicle_.wait_for_telemetry();
+  Telemetry telemetry = next_telemetry();
   result.start_time = telemetry.time;
   const FollowerStatus idle;
   while (telemetry.time - result.start_time < seconds) {
@@ -156,7 +169,7 @@ ExecutionResult Executor::hold(double seconds, const ExecutionObserver& observer
       break;
     }
     vehicle_.send(VehicleCommand{});
-    telemetry = vehicle_.wait_for_telemetry();
+    telemetry = next_telemetry();
     if (observer) observer(telemetry, idle);
   }
   result.end_time = telemetry.time;

@@ -6,10 +6,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/catenary_span.hpp"
 #include "sim/sim_random.hpp"
 #include "sim/sim_tether.hpp"
 #include "tava/core/angles.hpp"
+#include "tava/core/catenary.hpp"
 #include "tava/core/tether_coordinates.hpp"
 #include "tava/map/distance_field.hpp"
 #include "tava/map/ray_cast.hpp"
@@ -38,7 +38,6 @@ const char* to_string(SimEvent::Kind kind) {
 
 namespace {
 
-constexpr double kGravity = 9.80665;  // m/s^2
 // Streams split from the seed: the disturbance's and the sensors' draws stay apart, so more
 // or fewer telemetry samples do not change the flight.
 constexpr std::uint64_t kDisturbanceStream = 0;
@@ -127,8 +126,7 @@ TetheredUavSim::TetheredUavSim(const VoxelMap& map, const Vec3& reel, double uav
       max_tether_length_(max_tether_length),
       limits_(limits),
       config_(config),
-      catenary_parameter_(
-          sim_detail::catenary_parameter(config.horizontal_tension, config.tether_density)),
+      catenary_parameter_(catenary_parameter(config.horizontal_tension, config.tether_density)),
       steps_per_telemetry_(1),
       disturbance_(disturbance_config(config),
                    sim_detail::split_seed(config.seed, kDisturbanceStream)),
@@ -211,7 +209,7 @@ std::vector<Vec3> TetheredUavSim::tether_polyline() const {
 
 double TetheredUavSim::tether_arc_length() const {
   return static_length() +
-         sim_detail::catenary_span(active_anchor(), position_, catenary_parameter_).arc_length;
+         catenary_span(active_anchor(), position_, catenary_parameter_).arc_length;
 }
 
 const Vec3& TetheredUavSim::active_anchor() const {
@@ -332,7 +330,7 @@ void TetheredUavSim::step_landing(const Vec3& offset) {
 
 void TetheredUavSim::step_falling() {
   if (hold_.z() > rest_height_) {
-    fall_speed_ += kGravity * config_.time_step;
+    fall_speed_ += kStandardGravity * config_.time_step;
     hold_.z() = std::max(rest_height_, hold_.z() - fall_speed_ * config_.time_step);
     if (hold_.z() <= rest_height_) {
       fall_speed_ = 0.0;
@@ -424,7 +422,7 @@ Vec3 TetheredUavSim::hold_within_length(const Vec3& uav) {
   const Vec3& anchor = active_anchor();
   const double free_allowed = max_tether_length_ - static_length();
   const auto free_arc = [&](const Vec3& end) {
-    return sim_detail::catenary_span(anchor, end, catenary_parameter_).arc_length;
+    return catenary_span(anchor, end, catenary_parameter_).arc_length;
   };
   const double needed = free_arc(uav);
   if (needed <= free_allowed) {
@@ -545,8 +543,7 @@ Telemetry TetheredUavSim::sense() {
 
   const Vec3& anchor = active_anchor();
   const Vec3 chord = position_ - anchor;
-  const sim_detail::CatenarySpan span =
-      sim_detail::catenary_span(anchor, position_, catenary_parameter_);
+  const CatenarySpan span = catenary_span(anchor, position_, catenary_parameter_);
   telemetry.arc_length = std::max(
       0.0, static_length() + span.arc_length + config_.length_noise * standard_normal(noise_rng_));
   telemetry.elevation = span.far_elevation + config_.angle_noise * standard_normal(noise_rng_);
@@ -562,7 +559,7 @@ Telemetry TetheredUavSim::sense() {
   const bool airborne = state_ == FlightState::kTakingOff || state_ == FlightState::kFlying ||
                         state_ == FlightState::kLanding;
   if (airborne && span.horizontal_span > 0.0) {
-    const double weight = config_.tether_density * kGravity * span.arc_length;
+    const double weight = config_.tether_density * kStandardGravity * span.arc_length;
     const double pull = std::clamp(config_.horizontal_tension * span.far_slope, -weight, weight);
     const Vec3 away = Vec3(chord.x(), chord.y(), 0.0) / span.horizontal_span;
     thrust += config_.horizontal_tension * away + pull * Vec3::UnitZ();

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "tava/core/angles.hpp"
+#include "tava/core/catenary.hpp"
 
 namespace tava {
 namespace {
@@ -54,6 +55,54 @@ TetherCoordinates normalized_direction(const TetherCoordinates& tether) {
     result.elevation = elevation;
   }
   return result;
+}
+
+// Below this arc length over catenary parameter the two-ended catenary is straight to about
+// this many radians, and the difference of the two tangent parameters would lose its digits.
+constexpr double kStraightArcRatio = 1e-12;
+
+// asinh(t) - asinh(s) for t > s, given t - s exactly: for t and s of one sign through
+// asinh(t sqrt(1 + s^2) - s sqrt(1 + t^2)) with that difference written as
+// (t - s)(t + s) / (t sqrt(1 + s^2) + s sqrt(1 + t^2)), so a taut tether (t close to s) keeps
+// its digits; for opposite signs the two terms add and nothing cancels.
+double asinh_difference(double t, double s, double t_minus_s) {
+  const double root_t = std::sqrt(1.0 + t * t);
+  const double root_s = std::sqrt(1.0 + s * s);
+  if (t * s > 0.0) {
+    return std::asinh(t_minus_s * (t + s) / (t * root_s + s * root_t));
+  }
+  return std::asinh(t * root_s - s * root_t);
+}
+
+// The chord of a free segment on a catenary of parameter a through the anchor and the UAV,
+// from its arc length and its tangent at the UAV (in range); see the header for the forms.
+// The rise is a (cosh u_uav - cosh u_anchor) written as a product, which keeps its digits
+// when the two parameters are close.
+TetherCoordinates two_ended_chord(const TetherCoordinates& sensed, double catenary_parameter) {
+  const double arc_ratio = sensed.length / catenary_parameter;
+  if (std::abs(sensed.elevation) >= kHalfPi || arc_ratio < kStraightArcRatio) {
+    return sensed;  // vertical, weightless or very short: straight
+  }
+  const double uav_slope = std::tan(sensed.elevation);
+  const double anchor_slope = uav_slope - arc_ratio;
+  const double uav_parameter = std::asinh(uav_slope);
+  const double anchor_parameter = std::asinh(anchor_slope);
+  const double difference = asinh_difference(uav_slope, anchor_slope, arc_ratio);
+  const double across = catenary_parameter * difference;
+  const double up = 2.0 * catenary_parameter * std::sinh(0.5 * (uav_parameter + anchor_parameter)) *
+                    std::sinh(0.5 * difference);
+  return {std::hypot(across, up), std::atan2(up, across), sensed.azimuth};
+}
+
+// The arc length and tangent at the UAV of the catenary through the anchor and the chord's end.
+TetherCoordinates two_ended_sensed(const TetherCoordinates& chord, double catenary_parameter) {
+  const double across = chord.length * std::cos(chord.elevation);
+  const double up = chord.length * std::sin(chord.elevation);
+  if (!(across > 0.0)) {
+    return chord;  // vertical: straight
+  }
+  const CatenarySpan span = catenary_span(across, up, catenary_parameter);
+  return {span.arc_length, span.far_elevation, chord.azimuth};
 }
 
 bool finite(const TetherCoordinates& tether) {
@@ -124,7 +173,8 @@ double catenary_sensed_elevation(double chord_elevation) {
   return std::copysign(std::atan(std::sinh(u)), chord_elevation);
 }
 
-TetherCoordinates chord_of_free_segment(const TetherCoordinates& sensed, LocalizationModel model) {
+TetherCoordinates chord_of_free_segment(const TetherCoordinates& sensed, LocalizationModel model,
+                                        double catenary_parameter) {
   if (!finite(sensed)) {
     return {kNaN, kNaN, kNaN};
   }
@@ -132,17 +182,26 @@ TetherCoordinates chord_of_free_segment(const TetherCoordinates& sensed, Localiz
   if (model == LocalizationModel::kStraight) {
     return direction;
   }
+  if (model == LocalizationModel::kTwoEndedCatenary) {
+    return catenary_parameter > 0.0 ? two_ended_chord(direction, catenary_parameter)
+                                    : TetherCoordinates{kNaN, kNaN, kNaN};
+  }
   return {direction.length * catenary_chord_ratio(direction.elevation),
           catenary_chord_elevation(direction.elevation), direction.azimuth};
 }
 
-TetherCoordinates sensed_of_free_segment(const TetherCoordinates& chord, LocalizationModel model) {
+TetherCoordinates sensed_of_free_segment(const TetherCoordinates& chord, LocalizationModel model,
+                                         double catenary_parameter) {
   if (!finite(chord)) {
     return {kNaN, kNaN, kNaN};
   }
   const TetherCoordinates direction = normalized_direction(chord);
   if (model == LocalizationModel::kStraight) {
     return direction;
+  }
+  if (model == LocalizationModel::kTwoEndedCatenary) {
+    return catenary_parameter > 0.0 ? two_ended_sensed(direction, catenary_parameter)
+                                    : TetherCoordinates{kNaN, kNaN, kNaN};
   }
   const double sensed_elevation = catenary_sensed_elevation(direction.elevation);
   return {direction.length / catenary_chord_ratio(sensed_elevation), sensed_elevation,
@@ -159,7 +218,8 @@ Vec3 localize(const ContactStack& stack, const TetherReading& reading, Localizat
   }
   TetherCoordinates free = sensed;
   free.length = std::max(free.length, 0.0);
-  return stack.active().point + to_cartesian(chord_of_free_segment(free, model));
+  return stack.active().point +
+         to_cartesian(chord_of_free_segment(free, model, reading.catenary_parameter));
 }
 
 }  // namespace tava

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "tava/core/angles.hpp"
+#include "tava/core/catenary.hpp"
 #include "tava/core/random.hpp"
 #include "tether/localization_reference.hpp"
 
@@ -227,6 +228,102 @@ TEST(Localize, ShortOrNonFiniteReadingsGiveNaN) {
   EXPECT_TRUE(located({kNaN, 0.3, 0.1}).array().isNaN().all());
   EXPECT_TRUE(located({6.0, kNaN, 0.1}).array().isNaN().all());
   EXPECT_TRUE(located({6.0, 0.3, std::numeric_limits<double>::infinity()}).array().isNaN().all());
+}
+
+}  // namespace
+}  // namespace tava
+
+namespace tava {
+namespace {
+
+// The simulator's physics for a UAV at `chord` from its anchor: the arc and the tangent at the
+// UAV of the catenary of parameter a through both ends (core/catenary, itself tested against a
+// numerical reference).
+TetherCoordinates hanging_reading(const Vec3& chord, double catenary_parameter) {
+  const CatenarySpan span = catenary_span(Vec3::Zero(), chord, catenary_parameter);
+  const double azimuth = std::atan2(chord.y(), chord.x());
+  return {span.arc_length, span.far_elevation, azimuth};
+}
+
+TEST(TwoEndedCatenary, InvertsTheHangingTetherExactly) {
+  Rng rng = make_rng(17);
+  std::uniform_real_distribution<double> across(0.05, 6.0);
+  std::uniform_real_distribution<double> up(-2.0, 5.0);
+  std::uniform_real_distribution<double> direction(-std::numbers::pi, std::numbers::pi);
+  std::uniform_real_distribution<double> log_parameter(std::log(0.5), std::log(200.0));
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double horizontal = across(rng);
+    const double azimuth = direction(rng);
+    const Vec3 chord(horizontal * std::cos(azimuth), horizontal * std::sin(azimuth), up(rng));
+    const double a = std::exp(log_parameter(rng));
+    const TetherCoordinates sensed = hanging_reading(chord, a);
+    const Vec3 found =
+        to_cartesian(chord_of_free_segment(sensed, LocalizationModel::kTwoEndedCatenary, a));
+    ASSERT_LT((found - chord).norm(), 1e-9 * (1.0 + chord.norm())) << trial << " a=" << a;
+    // And back: the reading the chord produces.
+    const TetherCoordinates again =
+        sensed_of_free_segment(to_tether(chord), LocalizationModel::kTwoEndedCatenary, a);
+    ASSERT_NEAR(again.length, sensed.length, 1e-9 * sensed.length) << trial;
+    ASSERT_NEAR(again.elevation, sensed.elevation, 1e-9) << trial;
+    ASSERT_NEAR(wrap_angle(again.azimuth - sensed.azimuth), 0.0, 1e-12) << trial;
+  }
+}
+
+TEST(TwoEndedCatenary, WhereTheHalfCatenaryOverCorrects) {
+  // A UAV 2 m up and 1 m across its anchor hangs on the rising branch of a taut tether
+  // (a = 3.2 m, the simulator's default): the half-catenary, which puts the vertex at the
+  // anchor, places it far below; the two-ended model where it is.
+  const double a = 0.19 / (0.0061 * kStandardGravity);
+  const Vec3 chord(1.0, 0.0, 2.0);
+  const TetherCoordinates sensed = hanging_reading(chord, a);
+  const Vec3 two_ended =
+      to_cartesian(chord_of_free_segment(sensed, LocalizationModel::kTwoEndedCatenary, a));
+  const Vec3 half = to_cartesian(chord_of_free_segment(sensed, LocalizationModel::kCatenary));
+  const Vec3 straight = to_cartesian(chord_of_free_segment(sensed, LocalizationModel::kStraight));
+  EXPECT_LT((two_ended - chord).norm(), 1e-9);
+  EXPECT_LT(half.z(), chord.z() - 0.3);
+  EXPECT_GT(straight.z(), chord.z());  // the straight model is high, as published
+}
+
+TEST(TwoEndedCatenary, LimitsAndBadParameters) {
+  const TetherCoordinates sensed{2.0, 0.6, 0.3};
+  // Weightless (a = inf) or very taut: straight.
+  const TetherCoordinates weightless =
+      chord_of_free_segment(sensed, LocalizationModel::kTwoEndedCatenary, kStraightCatenary);
+  EXPECT_DOUBLE_EQ(weightless.length, sensed.length);
+  EXPECT_DOUBLE_EQ(weightless.elevation, sensed.elevation);
+  const TetherCoordinates taut =
+      chord_of_free_segment(sensed, LocalizationModel::kTwoEndedCatenary, 1e9);
+  EXPECT_NEAR(taut.elevation, sensed.elevation, 1e-8);
+  EXPECT_NEAR(taut.length, sensed.length, 1e-8);
+  // Vertical and zero-length segments are straight; sagging ones come out below the tangent.
+  EXPECT_DOUBLE_EQ(
+      chord_of_free_segment({1.5, kHalfPi, 0.0}, LocalizationModel::kTwoEndedCatenary, 3.0)
+          .elevation,
+      kHalfPi);
+  EXPECT_DOUBLE_EQ(
+      chord_of_free_segment({0.0, 0.4, 0.0}, LocalizationModel::kTwoEndedCatenary, 3.0).length,
+      0.0);
+  EXPECT_LT(chord_of_free_segment(sensed, LocalizationModel::kTwoEndedCatenary, 3.0).elevation,
+            sensed.elevation);
+  // A parameter that is not positive, or NaN, is no answer.
+  for (const double bad : {0.0, -1.0, kNaN}) {
+    EXPECT_TRUE(std::isnan(
+        chord_of_free_segment(sensed, LocalizationModel::kTwoEndedCatenary, bad).length));
+    EXPECT_TRUE(std::isnan(
+        sensed_of_free_segment(sensed, LocalizationModel::kTwoEndedCatenary, bad).length));
+  }
+}
+
+TEST(TwoEndedCatenary, LocalizeReadsTheParameterFromTheReading) {
+  ContactStack stack(Vec3(1.0, 1.0, 0.5));
+  stack.push(Vec3(2.0, 1.0, 1.0), 1);
+  const double a = 2.5;
+  const Vec3 uav(3.0, 2.0, 2.2);
+  const TetherCoordinates sensed = hanging_reading(uav - stack.active().point, a);
+  const TetherReading reading{stack.static_length() + sensed.length, sensed.elevation,
+                              sensed.azimuth, a};
+  EXPECT_LT((localize(stack, reading, LocalizationModel::kTwoEndedCatenary) - uav).norm(), 1e-9);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "tava/tether/path_follower.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -13,8 +15,15 @@ namespace {
 // Two contacts are the same when they wrap the same object this close together, metres
 // (planned stacks copy their entries, so in practice they are bit-equal).
 constexpr double kSameContactDistance = 1e-9;
-// Step of the central differences of the catenary's closed forms in the sensed elevation, rad.
-constexpr double kCatenaryDifferenceStep = 1e-6;
+// Time step of the central differences that turn chord rates into sensor rates, seconds: at
+// the rate limits (about 1 m/s) the chord moves 0.1 mm, where the models are smooth.
+constexpr double kRateDifferenceStep = 1e-4;
+// Below this |(contact - below) x (next - contact)|, in square metres, a planned contact does
+// not bend the tether enough to tell its sides apart.
+constexpr double kParallelBend = 1e-9;
+// The free length the direction of the free segment is read at when the reading is shorter
+// than the stack's static length (the two-ended model's chord direction depends on it), m.
+constexpr double kMinFreeLength = 1e-3;
 
 // The parameter along the edge (0 at edge.low) of the point where below -> point -> above is
 // shortest: unfolded about the edge's line, it divides the two ends' projections in the ratio
@@ -37,27 +46,24 @@ bool same_contact(const ContactPoint& a, const ContactPoint& b) {
 }
 
 // The velocity primitive moves the chord of the free segment; the vehicle's loops act on what
-// the sensors measure (arc length, tangent angles). Chord rates become sensor rates through
-// the derivatives of the catenary's closed forms: theta_s' = theta_r' / (d theta_r / d theta_s)
-// and, with L_arc = L_chord / rho(theta_s), L_arc' = L_chord' / rho - L_chord rho' theta_s' /
-// rho^2. The azimuth is not corrected. The straight model maps rates to themselves.
+// the sensors measure (arc length, tangent angles). Chord rates become sensor rates as the
+// directional derivative of the model's chord-to-sensor map along them (central differences
+// over a short time step); the azimuth is not corrected. The straight model maps rates to
+// themselves.
 TetherRateCommand sensed_rates(const TetherCoordinates& chord, const TetherRateCommand& rates,
-                               LocalizationModel model) {
+                               LocalizationModel model, double catenary_parameter) {
   if (model == LocalizationModel::kStraight) {
     return rates;
   }
-  const double sensed_elevation = catenary_sensed_elevation(chord.elevation);
-  const double low = std::max(sensed_elevation - kCatenaryDifferenceStep, -std::numbers::pi / 2);
-  const double high = std::min(sensed_elevation + kCatenaryDifferenceStep, std::numbers::pi / 2);
-  const double elevation_slope =
-      (catenary_chord_elevation(high) - catenary_chord_elevation(low)) / (high - low);
-  const double ratio = catenary_chord_ratio(sensed_elevation);
-  const double ratio_slope =
-      (catenary_chord_ratio(high) - catenary_chord_ratio(low)) / (high - low);
-  const double sensed_elevation_rate = rates.elevation_rate / elevation_slope;
-  const double arc_rate = rates.length_rate / ratio -
-                          chord.length * ratio_slope * sensed_elevation_rate / (ratio * ratio);
-  return {arc_rate, sensed_elevation_rate, rates.azimuth_rate};
+  const auto moved = [&](double time) {
+    return sensed_of_free_segment({chord.length + rates.length_rate * time,
+                                   chord.elevation + rates.elevation_rate * time, chord.azimuth},
+                                  model, catenary_parameter);
+  };
+  const TetherCoordinates later = moved(kRateDifferenceStep);
+  const TetherCoordinates earlier = moved(-kRateDifferenceStep);
+  return {(later.length - earlier.length) / (2.0 * kRateDifferenceStep),
+          (later.elevation - earlier.elevation) / (2.0 * kRateDifferenceStep), rates.azimuth_rate};
 }
 
 }  // namespace
@@ -71,7 +77,6 @@ PathFollower::PathFollower(std::vector<PlannedWaypoint> path, const Vec3& view_t
       stack_(path_.empty() || path_.front().stack.empty() ? Vec3::Zero()
                                                           : path_.front().stack.front().point),
       anchored_(stack_),
-      command_stack_(stack_),
       position_(config.position, limits) {
   if (path_.empty()) {
     throw std::invalid_argument("PathFollower: the path is empty");
@@ -111,9 +116,37 @@ PathFollower::PathFollower(std::vector<PlannedWaypoint> path, const Vec3& view_t
       edges_[index][entry] = config_.contact_feedback.edge(planned[entry]);
     }
   }
+  wrap_sides_.resize(path_.size());
+  for (std::size_t index = 0; index < path_.size(); ++index) {
+    const std::vector<ContactPoint>& planned = path_[index].stack;
+    wrap_sides_[index].assign(planned.size(), Vec3::Zero());
+    for (std::size_t entry = 1; entry < planned.size(); ++entry) {
+      const Vec3& below = planned[entry - 1].point;
+      const Vec3& contact = planned[entry].point;
+      const Vec3& next =
+          entry + 1 < planned.size() ? planned[entry + 1].point : path_[index].position;
+      // The plane the tether sweeps across when it wraps: through the anchor below and the
+      // contact's edge where the edge is known (then the answer does not depend on where
+      // along the edge the contact sits, nor, for a vertical edge, on the sag), else through
+      // the anchor below and the contact, square to the plane the plan bends in.
+      Vec3 normal = Vec3::Zero();
+      if (const std::optional<ContactEdge>& edge = edges_[index][entry]) {
+        normal = (edge->high - edge->low).cross(edge->low - below);
+      }
+      if (!(normal.norm() > kParallelBend)) {
+        const Vec3 incoming = contact - below;
+        normal = incoming.cross(next - contact).cross(incoming);
+      }
+      if (!(normal.norm() > kParallelBend)) {
+        continue;  // a plan that does not bend there says nothing about the sides
+      }
+      normal.normalize();
+      // Oriented toward the wrapped side: where the plan goes on from the contact.
+      wrap_sides_[index][entry] = (next - below).dot(normal) >= 0.0 ? normal : -normal;
+    }
+  }
   sync_stack(path_.front());
   anchored_ = stack_;
-  command_stack_ = stack_;
   status_.contact_count = stack_.contact_count();
   status_.estimate = stack_.reel();
 }
@@ -149,8 +182,9 @@ FollowerCommand PathFollower::hold(const char* reason) {
   return {};
 }
 
-ContactStack PathFollower::reanchor(const ContactStack& base, const TetherReading& reading) const {
-  const std::vector<std::optional<ContactEdge>>& edges = edges_[status_.waypoint];
+ContactStack PathFollower::reanchor(const ContactStack& base, std::size_t source,
+                                    const TetherReading& reading) const {
+  const std::vector<std::optional<ContactEdge>>& edges = edges_[source];
   const std::vector<ContactPoint>& entries = base.entries();
   bool any_edge = false;
   for (std::size_t index = 1; index < entries.size() && index < edges.size(); ++index) {
@@ -159,9 +193,13 @@ ContactStack PathFollower::reanchor(const ContactStack& base, const TetherReadin
   if (!any_edge || config_.contact_feedback.max_sweeps == 0) {
     return base;
   }
-  // The direction of the free segment's chord, from the sensed angles alone.
-  const Vec3 outgoing = to_cartesian(
-      chord_of_free_segment({1.0, reading.elevation, reading.azimuth}, config_.localization));
+  // The direction of the free segment's chord from the sensed angles and, for the two-ended
+  // model, the free length on the base stack.
+  const double free_length = std::max(reading.arc_length - base.static_length(), kMinFreeLength);
+  const Vec3 outgoing =
+      to_cartesian(chord_of_free_segment({free_length, reading.elevation, reading.azimuth},
+                                         config_.localization, reading.catenary_parameter))
+          .normalized();
   std::vector<Vec3> points;
   points.reserve(entries.size());
   for (const ContactPoint& entry : entries) {
@@ -214,35 +252,75 @@ ContactStack PathFollower::reanchor(const ContactStack& base, const TetherReadin
   return moved;
 }
 
-Vec3 PathFollower::locate(const TetherReading& reading) {
-  command_stack_ = reanchor(stack_, reading);
-  anchored_ = command_stack_;
-  Vec3 planned = localize(anchored_, reading, config_.localization);
-  if (!planned.allFinite() && command_stack_.contact_count() > 0) {
-    anchored_ = stack_;  // the plan's contacts, should the moved ones not fit the reading
-    planned = localize(anchored_, reading, config_.localization);
+std::size_t PathFollower::candidate_source() const {
+  const std::size_t current = status_.waypoint;
+  if (current == 0 || !config_.check_wrap_side) {
+    return current;  // without the side test, nothing could tell the popped contact released
   }
-  if (planned.allFinite() || stack_.contact_count() == 0) {
-    return planned;  // NaN from the reel alone: the reading itself is negative
+  // After a planned pop the tether may still wrap the popped contact: the previous waypoint's
+  // stack, which extends the current one, is then the candidate.
+  const std::vector<ContactPoint>& now = path_[current].stack;
+  const std::vector<ContactPoint>& before = path_[current - 1].stack;
+  if (before.size() <= now.size()) {
+    return current;
   }
-  // Shorter than the planned static length: the tether has not wrapped the newest planned
-  // contacts yet (the plan switches contacts per waypoint, the tether where it grazes), or a
-  // contact slipped. The deepest prefix of the stack the reading can reach is the tether
-  // as it is.
+  for (std::size_t entry = 1; entry < now.size(); ++entry) {
+    if (!same_contact(now[entry], before[entry])) {
+      return current;
+    }
+  }
+  return current - 1;
+}
+
+ContactStack PathFollower::wrapped_prefix(std::size_t source, const TetherReading& reading) const {
+  const std::vector<ContactPoint>& entries = path_[source].stack;
   ContactStack wrapped(stack_.reel());
-  for (std::size_t index = 1; index < stack_.entries().size(); ++index) {
-    const ContactPoint& contact = stack_.entries()[index];
-    if (contact.static_length > reading.arc_length + kFreeLengthTolerance) {
+  for (std::size_t entry = 1; entry < entries.size(); ++entry) {
+    if (entries[entry].static_length > reading.arc_length + kFreeLengthTolerance) {
+      break;  // the reading cannot reach this contact
+    }
+    wrapped.push(entries[entry].point, entries[entry].object);
+  }
+  if (!config_.check_wrap_side) {
+    return wrapped;
+  }
+  // The tether wraps the top contact only if the UAV is on the wrapped side of the plane it
+  // sweeps across (wrap_sides_); on the other side the tether still runs straight from the
+  // anchor below (not wrapped yet, or released). The direction is read as if it were not
+  // wrapped (the free length from the anchor below sets the sag correction): only that
+  // reading is right when the answer is "not wrapped". No map is needed.
+  while (wrapped.contact_count() > 0) {
+    const std::size_t top = wrapped.contact_count();
+    const double free_length =
+        std::max(reading.arc_length - entries[top - 1].static_length, kMinFreeLength);
+    const Vec3 outgoing =
+        to_cartesian(chord_of_free_segment({free_length, reading.elevation, reading.azimuth},
+                                           config_.localization, reading.catenary_parameter))
+            .normalized();
+    if (!(outgoing.dot(wrap_sides_[source][top]) < -config_.unwrapped_side)) {
       break;
     }
-    wrapped.push(contact.point, contact.object);
+    wrapped.pop();
   }
-  anchored_ = reanchor(wrapped, reading);
+  return wrapped;
+}
+
+Vec3 PathFollower::locate(const TetherReading& reading) {
+  const std::size_t source = candidate_source();
+  const ContactStack wrapped = wrapped_prefix(source, reading);
+  anchored_ = reanchor(wrapped, source, reading);
   Vec3 estimate = localize(anchored_, reading, config_.localization);
-  if (!estimate.allFinite()) {
-    anchored_ = wrapped;
+  if (!estimate.allFinite() && wrapped.contact_count() > 0) {
+    anchored_ = wrapped;  // the plan's contacts, should the moved ones not fit the reading
     estimate = localize(anchored_, reading, config_.localization);
   }
+  // The loops fly about the tether as it is: their angles refer to its active anchor, so they
+  // restart when that changes.
+  if (anchored_.contact_count() != wrapped_count_) {
+    position_.reset();
+    wrapped_count_ = anchored_.contact_count();
+  }
+  status_.contact_shift = (anchored_.active().point - wrapped.active().point).norm();
   return estimate;
 }
 
@@ -283,22 +361,23 @@ FollowerCommand PathFollower::tick(const TetherReading& reading, const ViewAngle
   status_.hold_reason.clear();
   status_.estimate = estimate;
   status_.contact_count = stack_.contact_count();
-  status_.contact_shift = (command_stack_.active().point - stack_.active().point).norm();
+  status_.wrapped_count = anchored_.contact_count();
   status_.used_position_in_cone = false;
   return {tether_command(reading, dt), view_command};
 }
 
 TetherRateCommand PathFollower::tether_command(const TetherReading& reading, double dt) {
   const Vec3& target = path_[status_.waypoint].position;
-  const Vec3& anchor = command_stack_.active().point;
+  const Vec3& anchor = anchored_.active().point;
   if (config_.primitive == PrimitiveKind::kVelocity && !status_.finished) {
     const TetherCoordinates effective = to_tether(status_.estimate - anchor);
     const VelocityCommand velocity =
         velocity_command(effective, status_.estimate, target, config_.velocity, limits_);
     if (!velocity.in_cone) {
       position_in_use_ = false;
-      return scale_into_limits(sensed_rates(effective, velocity.rates, config_.localization),
-                               limits_);
+      return scale_into_limits(
+          sensed_rates(effective, velocity.rates, config_.localization, reading.catenary_parameter),
+          limits_);
     }
     status_.used_position_in_cone = true;
   }
@@ -308,9 +387,9 @@ TetherRateCommand PathFollower::tether_command(const TetherReading& reading, dou
   position_in_use_ = true;
   // The loop closes in sensor space: the encoder measures arc length (Eq 5.18) and the angle
   // sensor the tangent, so the waypoint's chord becomes the arc and tangent it would produce.
-  TetherCoordinates desired =
-      sensed_of_free_segment(to_tether(target - anchor), config_.localization);
-  desired.length += command_stack_.static_length();
+  TetherCoordinates desired = sensed_of_free_segment(
+      to_tether(target - anchor), config_.localization, reading.catenary_parameter);
+  desired.length += anchored_.static_length();
   const TetherCoordinates measured{reading.arc_length, reading.elevation, reading.azimuth};
   return position_.update(desired, measured, dt);
 }

@@ -371,6 +371,8 @@ TEST(PathFollower, SyncsItsStackToEachWaypointsPlan) {
   PathFollowerConfig config;
   config.localization = LocalizationModel::kStraight;
   config.require_view_on_target = false;
+  // These stacks are bookkeeping, not wraps of real edges: the tether need not bend at them.
+  config.check_wrap_side = false;
   PathFollower follower(path, Vec3(5.0, 0.0, 0.0), RateLimits{}, config);
   for (std::size_t index = 0; index < path.size(); ++index) {
     SCOPED_TRACE(index);
@@ -462,6 +464,56 @@ TEST(PathFollower, ContactFeedbackReanchorsOnTheEdge) {
   two_follower.tick(two_reading, {}, kTick);
   EXPECT_NEAR((two_follower.status().estimate - end).norm(), 0.0, 1e-6);
   EXPECT_NEAR((two_follower.anchored_stack().entries()[1].point - actual).norm(), 0.0, 1e-6);
+}
+
+// The plan wraps a vertical edge at waypoint 0; the tether wraps it only once the UAV crosses
+// the plane through the reel and the edge. Before that the follower localizes (and flies) from
+// the reel; after it, from the contact; with the check off it believes the plan throughout.
+TEST(PathFollower, LocalizesWithTheContactsTheTetherWraps) {
+  const Vec3 reel = Vec3::Zero();
+  const Vec3 contact(2.0, 0.0, 1.0);
+  ContactStack planned(reel);
+  planned.push(contact, 1);
+  const std::vector<PlannedWaypoint> path = plan(planned, {Vec3(3.0, 1.0, 1.0)});
+  const Vec3 before(3.0, -0.5, 1.0);  // the straight line from the reel clears the edge
+  // The tether bends around it, as a taut one lies (equal slopes on both sides of the edge,
+  // so feedback leaves the contact where it is).
+  const Vec3 after = contact + Vec3(1.0, 0.5, 0.5 * std::hypot(1.0, 0.5));
+  const TetherCoordinates straight = to_tether(before);
+  const TetherReading unwrapped{straight.length, straight.elevation, straight.azimuth};
+  const TetherCoordinates free = to_tether(after - contact);
+  const TetherReading wrapped{contact.norm() + free.length, free.elevation, free.azimuth};
+  const auto vertical_edge = [](const ContactPoint& point) -> std::optional<ContactEdge> {
+    return ContactEdge{{point.point.x(), point.point.y(), 0.0},
+                       {point.point.x(), point.point.y(), 3.0}};
+  };
+  for (const bool edge_known : {false, true}) {
+    SCOPED_TRACE(edge_known ? "edge known" : "no edge");
+    PathFollowerConfig config;
+    config.localization = LocalizationModel::kStraight;
+    config.require_view_on_target = false;
+    config.acceptance_radius = 0.0;
+    if (edge_known) {
+      config.contact_feedback.edge = vertical_edge;
+    }
+    PathFollower follower(path, Vec3(5.0, 0.0, 0.0), RateLimits{}, config);
+    follower.tick(unwrapped, {}, kTick);
+    EXPECT_EQ(follower.status().contact_count, 1U);
+    EXPECT_EQ(follower.status().wrapped_count, 0U);
+    EXPECT_LT((follower.status().estimate - before).norm(), 1e-9);
+    follower.tick(wrapped, {}, kTick);
+    EXPECT_EQ(follower.status().wrapped_count, 1U);
+    EXPECT_LT((follower.status().estimate - after).norm(), 1e-6);
+    // Back across (the tether released): from the reel again.
+    follower.tick(unwrapped, {}, kTick);
+    EXPECT_EQ(follower.status().wrapped_count, 0U);
+
+    config.check_wrap_side = false;
+    PathFollower trusting(path, Vec3(5.0, 0.0, 0.0), RateLimits{}, config);
+    trusting.tick(unwrapped, {}, kTick);
+    EXPECT_EQ(trusting.status().wrapped_count, 1U);
+    EXPECT_GT((trusting.status().estimate - before).norm(), 0.1);
+  }
 }
 
 TEST(PathFollower, BadConstruction) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tava/tether/path_follower.hpp"
+#include "tava/tether/tension.hpp"
 #include "tava/vehicle/tethered_vehicle.hpp"
 
 namespace tava {
@@ -26,6 +27,9 @@ struct ExecutorConfig {
   // none.
   std::function<std::string(const Telemetry&, const FollowerStatus&)> fault;
   double land_timeout = 120.0;  // seconds for the vehicle to report kPerched after land()
+  // The free-body tension estimate, fed every telemetry sample the executor reads; the
+  // two-ended localization model reads its catenary parameter.
+  TensionEstimateConfig tension;
 };
 
 enum class ExecutionOutcome {
@@ -63,7 +67,12 @@ class Executor {
   // Lands (the vehicle reels in along its tether) and waits until it reports kPerched.
   ExecutionResult land(const ExecutionObserver& observer = {});
 
+  // The tension estimate so far (it persists across calls: one tether, one flight).
+  const TensionEstimator& tension() const { return tension_; }
+
  private:
+  // The vehicle's next telemetry sample, fed to the tension estimate.
+  Telemetry next_telemetry();
   // Sends `request` and waits until the vehicle reports `target`: kNotFlying with "`what` did
   // not `goal` within `timeout` s" when it does not, or its motors stop.
   ExecutionResult change_state(const std::function<void()>& request, FlightState target,
@@ -72,6 +81,9 @@ class Executor {
 
   TetheredVehicle& vehicle_;
   ExecutorConfig config_;
+  TensionEstimator tension_;
+  double last_telemetry_time_ = 0.0;
+  bool has_telemetry_ = false;
 };
 
 }  // namespace tava

@@ -47,6 +47,12 @@ struct PathFollowerConfig {
   VelocityControlConfig velocity;
   ViewControlConfig view;
   ContactFeedbackConfig contact_feedback;
+  // Localize (and fly) with only the planned contacts the tether wraps: the top one counts
+  // once the free segment leaves it on the side the plan bends to, by more than
+  // `unwrapped_side` (the sine of the angle past straight, about 1 degree). The plan switches
+  // contacts per waypoint; the tether when the UAV crosses the wrap line.
+  bool check_wrap_side = true;
+  double unwrapped_side = 0.0;
 };
 
 struct FollowerCommand {
@@ -60,8 +66,9 @@ struct FollowerStatus {
   bool holding = false;                // inputs went bad: the command is zero until they recover
   std::string hold_reason;             // why, when holding
   Vec3 estimate = Vec3::Zero();        // localized position (last good one when holding)
-  std::size_t contact_count = 0;       // contacts on the follower's stack
+  std::size_t contact_count = 0;       // contacts on the follower's planned stack
   double contact_shift = 0.0;          // m: how far feedback moved the active anchor from its plan
+  std::size_t wrapped_count = 0;       // contacts the tether wraps by the reading (anchored)
   bool used_position_in_cone = false;  // the composite switched to position control this tick
 };
 
@@ -82,8 +89,8 @@ class PathFollower {
   const FollowerStatus& status() const { return status_; }
   // The planned stack of the waypoint being flown to.
   const ContactStack& stack() const { return stack_; }
-  // The stack the UAV was last localized with: the planned one, or its deepest prefix the
-  // reading reaches, with the contacts moved by feedback.
+  // The stack the UAV was last localized with: the planned one, or the prefix of it the tether
+  // wraps, with the contacts moved by feedback.
   const ContactStack& anchored_stack() const { return anchored_; }
   const std::vector<PlannedWaypoint>& path() const { return path_; }
 
@@ -92,12 +99,20 @@ class PathFollower {
   // prefix, pushes the rest); returns whether it changed, resetting the position loops then.
   bool sync_stack(const PlannedWaypoint& waypoint);
   FollowerCommand hold(const char* reason);
-  // The position from a reading with the follower's stack or, when the reading is shorter
-  // than its static length, with the deepest prefix of it the reading reaches, its contacts
-  // moved by feedback (kept in anchored_); NaN when the reading is negative.
+  // The position from a reading with the contacts the tether wraps (wrapped_prefix), moved by
+  // feedback (kept in anchored_, and what the loops fly about); NaN when the reading is
+  // negative.
   Vec3 locate(const TetherReading& reading);
-  // `base` with each contact that has an edge moved to where a taut frictionless tether lies.
-  ContactStack reanchor(const ContactStack& base, const TetherReading& reading) const;
+  // Whose planned stack holds the candidate contacts: the current waypoint's or, just after a
+  // planned pop, the previous one's (the tether may not have released the contact yet).
+  std::size_t candidate_source() const;
+  // The deepest prefix of waypoint `source`'s planned stack the reading reaches, less the top
+  // contacts the free segment does not bend around (check_wrap_side).
+  ContactStack wrapped_prefix(std::size_t source, const TetherReading& reading) const;
+  // `base` (a prefix of waypoint `source`'s stack) with each contact that has an edge moved to
+  // where a taut frictionless tether lies.
+  ContactStack reanchor(const ContactStack& base, std::size_t source,
+                        const TetherReading& reading) const;
   TetherRateCommand tether_command(const TetherReading& reading, double dt);
 
   std::vector<PlannedWaypoint> path_;
@@ -105,10 +120,14 @@ class PathFollower {
   RateLimits limits_;
   PathFollowerConfig config_;
   ContactStack stack_;
-  ContactStack anchored_;       // what the UAV is localized with
-  ContactStack command_stack_;  // the planned stack with feedback: what the loops fly about
+  ContactStack anchored_;          // what the UAV is localized with and the loops fly about
+  std::size_t wrapped_count_ = 0;  // contacts on anchored_ at the last tick
   // The edge of every planned contact, per waypoint and stack entry (entry 0, the reel: none).
   std::vector<std::vector<std::optional<ContactEdge>>> edges_;
+  // At every planned contact, per waypoint and stack entry, the unit normal of the plane the
+  // tether sweeps across as it wraps, pointing to the wrapped side (zero where the plan runs
+  // straight; entry 0 unused).
+  std::vector<std::vector<Vec3>> wrap_sides_;
   PositionPrimitive position_;
   bool position_in_use_ = false;  // position control ran last tick (else its state is stale)
   FollowerStatus status_;

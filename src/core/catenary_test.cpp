@@ -1,4 +1,4 @@
-#include "sim/catenary_span.hpp"
+#include "tava/core/catenary.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include "tava/core/angles.hpp"
 #include "tava/core/random.hpp"
 
-namespace tava::sim_detail {
+namespace tava {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -187,4 +187,4 @@ TEST(CatenarySpan, RejectsBadArguments) {
 }
 
 }  // namespace
-}  // namespace tava::sim_detail
+}  // namespace tava

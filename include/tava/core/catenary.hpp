@@ -1,4 +1,5 @@
-// The free tether segment as a catenary through its two ends (private to the simulator).
+// A tether segment hanging as a catenary through its two ends: the simulator's tether physics and
+// the two-ended localization model (tava/tether/localization.hpp) both use it.
 //
 // The curve lies in the vertical plane through both ends. With the near end at (0, 0), the far
 // end at (D, h) (D >= 0 the horizontal span, h the rise) and catenary parameter a = H/(rho g)
@@ -11,7 +12,9 @@
 
 #include "tava/core/types.hpp"
 
-namespace tava::sim_detail {
+namespace tava {
+
+inline constexpr double kStandardGravity = 9.80665;  // m/s^2
 
 struct CatenarySpan {
   double horizontal_span = 0.0;  // D, metres
@@ -37,4 +40,4 @@ CatenarySpan catenary_span(const Vec3& near_end, const Vec3& far_end, double cat
 // tether weighs nothing.
 double catenary_parameter(double horizontal_tension, double density);
 
-}  // namespace tava::sim_detail
+}  // namespace tava

@@ -1,15 +1,13 @@
-#include "sim/catenary_span.hpp"
+#include "tava/core/catenary.hpp"
 
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 
-namespace tava::sim_detail {
+namespace tava {
 
 namespace {
-
-constexpr double kGravity = 9.80665;  // m/s^2, standard gravity
 
 CatenarySpan straight_span(double horizontal_span, double rise) {
   CatenarySpan span;
@@ -36,7 +34,7 @@ double catenary_parameter(double horizontal_tension, double density) {
   if (density == 0.0) {
     return std::numeric_limits<double>::infinity();
   }
-  return horizontal_tension / (density * kGravity);
+  return horizontal_tension / (density * kStandardGravity);
 }
 
 CatenarySpan catenary_span(double horizontal_span, double rise, double catenary_parameter) {
@@ -70,4 +68,4 @@ CatenarySpan catenary_span(const Vec3& near_end, const Vec3& far_end, double cat
   return catenary_span(std::hypot(offset.x(), offset.y()), offset.z(), catenary_parameter);
 }
 
-}  // namespace tava::sim_detail
+}  // namespace tava
