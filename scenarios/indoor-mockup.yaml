@@ -108,7 +108,10 @@ ugv:
   reel_offset: [-0.2, 0.0, 0.45]
 
 uav:
-  radius: 0.3
+  # Flight tolerance: the paper's hover stability and waypoint acceptance radius (0.4 m,
+  # cited-methods §1.5); the airframe inside it is what collides in the simulator.
+  radius: 0.4
+  body_radius: 0.2
   max_tether_length: 10.0
 
 tasks:

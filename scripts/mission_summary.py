@@ -36,6 +36,11 @@ def main(path: str) -> None:
     print(f"sim         {report['simulated_s']:.0f} s simulated in "
           f"{report['timings_ms']['total'] / 1000:.1f} s; {report['collisions']} collisions, "
           f"{contacts['formed']} contacts formed, {contacts['forbidden']} on forbidden objects")
+    clearance = report["clearance"]
+    if clearance["min_m"] is not None:
+        print(f"clearance   closest {clearance['min_m']:.2f} m to an obstacle (airframe "
+              f"{clearance['body_m']:.2f} m, flight tolerance {clearance['tolerance_m']:.2f} m, "
+              f"{clearance['below_tolerance_s']:.1f} s inside it)")
     if "figure" in report:
         print(f"figure      {report['figure']}")
     print()

@@ -3,7 +3,8 @@
 their tables into docs/validation.md (between the tether-validation markers).
 
   1. localization (SSRR 2018, cited-methods.md §1.5): 24 targets on the -45 degree azimuth
-     half-plane, flown and held with the straight and with the catenary model;
+     half-plane, flown and held with the straight, the paper's half-catenary and the
+     two-ended catenary model;
   2. motion primitives (SSRR 2019, §5): paths 1 and 2 at five waypoint spacings, both
      primitives, three seeds each;
   3. tether contacts (IROS 2018, §2.5): the three iros-column paths, six seeds each.
@@ -38,7 +39,7 @@ def fly(tava, work, name, scenario, path, *extra):
 def localization(tava, work, failures):
     scenario = ROOT / "scenarios" / "motion-lab.yaml"
     rows = []
-    for model in ("straight", "catenary"):
+    for model in ("straight", "catenary", "two-ended"):
         errors, lengths, below = [], [], []
         index = 0
         for distance in (0.5, 1.0, 1.5, 2.0, 2.5, 3.0):
@@ -109,17 +110,21 @@ def render(localization_rows, primitive_results, contact_results, failures):
               "| model | targets reached | mean error (m), sim | published | max (m) | mean height "
               "below target (m) | error vs tether length (slope, m/m) |",
               "|---|---|---|---|---|---|---|"]
-    published = {"straight": "0.5335", "catenary": "0.3675"}
+    published = {"straight": "0.5335", "catenary": "0.3675", "two-ended": "–"}
     for model, errors, lengths, below in localization_rows:
         slope = statistics.linear_regression(lengths, errors).slope
         lines.append(f"| {model} | {len(errors)}/24 | {mean(errors):.4f} | {published[model]} | "
                      f"{max(errors):.3f} | "
                      f"{mean(below):+.3f} | {slope:+.3f} |")
     straight, catenary = mean(localization_rows[0][1]), mean(localization_rows[1][1])
-    lines += ["", f"Improvement: {100 * (straight - catenary) / straight:.1f} % "
-              "(published 31.12 %). The horizontal tension of the simulated tether is the one "
-              "constant fitted: to the published straight-model error; the catenary figure is "
-              "then a prediction.", ""]
+    two_ended = mean(localization_rows[2][1])
+    lines += ["", f"Improvement of the half-catenary (`catenary`): "
+              f"{100 * (straight - catenary) / straight:.1f} % (published 31.12 %). The "
+              "horizontal tension of the simulated tether is the one constant fitted: to the "
+              "published straight-model error; the catenary figure is then a prediction. "
+              f"The two-ended catenary (`two-ended`, the default since issue 5), with its "
+              f"tension from the free-body diagram: {100 * (straight - two_ended) / straight:.1f} "
+              "% better than straight. Its remaining error is mostly the hover wander.", ""]
     if failures:
         lines += ["Targets not reached:", ""] + [f"- {failure}" for failure in failures] + [""]
 

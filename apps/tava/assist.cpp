@@ -230,7 +230,7 @@ int run_assist(const AssistOptions& options) {
   ScenarioPlanner planner(loaded, setup, manual);
 
   const Vec3 reel = scenario.ugv.reel_position();
-  TetheredUavSim sim(loaded.map, reel, scenario.uav.radius, scenario.uav.max_tether_length,
+  TetheredUavSim sim(loaded.map, reel, scenario.uav.body_radius, scenario.uav.max_tether_length,
                      scenario.uav.rate_limits(),
                      sim_config_for(scenario, options.seed, options.flight, true));
   FaultInjectingVehicle vehicle(sim, outages);
@@ -253,6 +253,7 @@ int run_assist(const AssistOptions& options) {
   std::vector<LegRecord> records;
   std::vector<std::vector<Vec3>> leg_paths;  // the polyline each leg's cross-track is against
   MissionExecutive mission(vehicle, planner, config);
+  ClearanceRecord clearance(scenario.uav);
   const auto fly_clock = std::chrono::steady_clock::now();
   const MissionReport report = mission.run(
       options.tasks, [&](std::size_t leg, const Telemetry&, const FollowerStatus& status) {
@@ -262,6 +263,7 @@ int run_assist(const AssistOptions& options) {
         const Vec3& truth = sim.true_position();
         record.trajectory.push_back(truth);
         record.tether = sim.tether_polyline();
+        clearance.add(sim, sim.telemetry_period());
         if (status.waypoint >= 1 && !status.finished) {
           record.localization.add((status.estimate - truth).norm());
         }
@@ -290,6 +292,7 @@ int run_assist(const AssistOptions& options) {
       {"scenario", scenario.name},
       {"tasks", options.tasks},
       {"seed", options.seed},
+      {"primitive", options.flight.primitive == PrimitiveKind::kPosition ? "position" : "velocity"},
       {"localization", localization_name(options.flight.localization)},
       {"outcome", to_string(report.outcome)},
       {"reason", report.reason},
@@ -298,6 +301,7 @@ int run_assist(const AssistOptions& options) {
       {"legs", legs},
       {"log", log},
       {"collisions", collisions},
+      {"clearance", clearance.json()},
       {"contacts",
        {{"formed", count_events(sim, SimEvent::Kind::kContactFormed)},
         {"released", count_events(sim, SimEvent::Kind::kContactReleased)},

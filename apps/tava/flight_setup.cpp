@@ -1,6 +1,8 @@
 #include "flight_setup.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <string>
@@ -20,6 +22,10 @@ const std::map<std::string, LocalizationModel>& localization_names() {
 }  // namespace
 
 void add_flight_options(CLI::App& command, FlightOptions& options) {
+  const std::map<std::string, PrimitiveKind> primitives = {{"position", PrimitiveKind::kPosition},
+                                                           {"velocity", PrimitiveKind::kVelocity}};
+  command.add_option("--primitive", options.primitive, "motion primitive")
+      ->transform(CLI::CheckedTransformer(primitives, CLI::ignore_case));
   command
       .add_option("--localization", options.localization,
                   "localization model: two-ended (catenary through both ends, tension from "
@@ -64,6 +70,7 @@ SimConfig sim_config_for(const Scenario& scenario, std::uint64_t seed, const Fli
 }
 
 void configure_executor(const FlightOptions& options, const VoxelMap& map, ExecutorConfig& config) {
+  config.follower.primitive = options.primitive;
   config.follower.localization = options.localization;
   config.tension.prior_tension = options.prior_tension;
   config.estimate_plausible = plausible_estimate_rule(map, options.plausibility_margin);
@@ -80,6 +87,21 @@ std::function<bool(const Vec3&)> plausible_estimate_rule(const VoxelMap& map, do
     const std::optional<Index3> voxel = geometry.voxel_containing(estimate);
     return !voxel || !map.occupied(*voxel);
   };
+}
+
+void ClearanceRecord::add(const TetheredUavSim& sim, double dt) {
+  const double distance = sim.obstacle_distance(2.0 * uav_.radius);
+  min_ = std::min(min_, distance);
+  if (distance < uav_.radius) {
+    below_tolerance_ += dt;
+  }
+}
+
+nlohmann::json ClearanceRecord::json() const {
+  return {{"min_m", std::isfinite(min_) ? nlohmann::json(min_) : nlohmann::json(nullptr)},
+          {"below_tolerance_s", below_tolerance_},
+          {"tolerance_m", uav_.radius},
+          {"body_m", uav_.body_radius}};
 }
 
 nlohmann::json events_json(const TetheredUavSim& sim) {

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 
 #include "cli_common.hpp"
 #include "tava/assist/executor.hpp"
@@ -18,6 +19,7 @@ namespace tava::cli {
 
 // The options both commands take (docs/formats.md, "tava fly").
 struct FlightOptions {
+  PrimitiveKind primitive = PrimitiveKind::kPosition;  // --primitive position|velocity
   LocalizationModel localization = LocalizationModel::kTwoEndedCatenary;  // --localization
   double hover_wander = SimConfig{}.hover_wander;                         // --hover-wander, metres
   double plausibility_margin = 1.0;  // m beyond the map an estimate may lie before it is a fault
@@ -36,7 +38,8 @@ const char* localization_name(LocalizationModel model);
 SimConfig sim_config_for(const Scenario& scenario, std::uint64_t seed, const FlightOptions& options,
                          bool contact_slip);
 
-// The executor's localization model, tension prior and plausibility rule from the options.
+// The executor's primitive, localization model, tension prior and plausibility rule from the
+// options.
 // `map` must outlive the executor.
 void configure_executor(const FlightOptions& options, const VoxelMap& map, ExecutorConfig& config);
 
@@ -44,6 +47,24 @@ void configure_executor(const FlightOptions& options, const VoxelMap& map, Execu
 // outside the map (beyond what sag, noise and wander explain near the map's sides). `map`
 // must outlive the rule.
 std::function<bool(const Vec3&)> plausible_estimate_rule(const VoxelMap& map, double margin);
+
+// How close the true UAV came to obstacles: the simulator's collisions are of the airframe
+// (`body_radius`), the planner keeps the flight tolerance (`radius`) clear; this measures the
+// margin between them.
+class ClearanceRecord {
+ public:
+  explicit ClearanceRecord(const UavSpec& uav) : uav_(uav) {}
+  // One control tick `dt` seconds long, at the simulator's true position.
+  void add(const TetheredUavSim& sim, double dt);
+  // min_m (the closest the centre came to an obstacle, metres; capped at twice the tolerance),
+  // below_tolerance_s (time closer than the tolerance), tolerance_m, body_m.
+  nlohmann::json json() const;
+
+ private:
+  UavSpec uav_;
+  double min_ = std::numeric_limits<double>::infinity();
+  double below_tolerance_ = 0.0;
+};
 
 // Every simulator event as JSON: time_s, kind, position, object (docs/formats.md, "tava fly").
 nlohmann::json events_json(const TetheredUavSim& sim);

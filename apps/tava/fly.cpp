@@ -32,7 +32,6 @@ struct FlyOptions {
   std::string out;
   std::string trace;
   std::string task;
-  PrimitiveKind primitive = PrimitiveKind::kPosition;
   std::uint64_t seed = 1;
   double hold = 0.0;
   FlightOptions flight;  // localization, hover wander, tensions, plausibility margin
@@ -77,11 +76,10 @@ int run_fly(const FlyOptions& options) {
   spdlog::info("planned {} waypoints: {} contact events, at most {} contacts at once",
                plan.waypoints.size(), plan.events.size(), plan.max_contact_count);
 
-  TetheredUavSim sim(loaded.map, reel, scenario.uav.radius, scenario.uav.max_tether_length,
+  TetheredUavSim sim(loaded.map, reel, scenario.uav.body_radius, scenario.uav.max_tether_length,
                      scenario.uav.rate_limits(),
                      sim_config_for(scenario, options.seed, options.flight, options.contact_slip));
   ExecutorConfig executor_config;
-  executor_config.follower.primitive = options.primitive;
   if (options.contact_feedback) {
     executor_config.follower.contact_feedback.edge = [&loaded](const ContactPoint& contact) {
       return contact_edge_in(loaded.map, contact);
@@ -92,6 +90,7 @@ int run_fly(const FlyOptions& options) {
 
   start = std::chrono::steady_clock::now();
   FlightRecord record;
+  ClearanceRecord clearance(scenario.uav);
   std::ofstream trace;
   if (!options.trace.empty()) {
     trace.open(options.trace, std::ios::trunc);
@@ -105,6 +104,7 @@ int run_fly(const FlyOptions& options) {
     const auto observe = [&](const Telemetry& telemetry, const FollowerStatus& status) {
       const Vec3& truth = sim.true_position();
       const bool on_path = status.waypoint >= 1 && !status.finished;
+      clearance.add(sim, sim.telemetry_period());  // from take-off on, hold included
       if (on_path) {
         if (record.path_start_time < 0.0) record.path_start_time = telemetry.time;
         record.cross_track.add(cross_track_error(truth, path.waypoints));
@@ -150,7 +150,7 @@ int run_fly(const FlyOptions& options) {
       {"scenario", scenario.name},
       {"path", options.path},
       {"waypoints", path.waypoints.size()},
-      {"primitive", options.primitive == PrimitiveKind::kPosition ? "position" : "velocity"},
+      {"primitive", options.flight.primitive == PrimitiveKind::kPosition ? "position" : "velocity"},
       {"localization", localization_name(options.flight.localization)},
       {"tension_n",
        {{"simulated", options.flight.sim_tension},
@@ -178,6 +178,7 @@ int run_fly(const FlyOptions& options) {
         {"forbidden", count_events(sim, SimEvent::Kind::kForbiddenContact)}}},
       {"position_in_cone_ticks", record.cone_ticks},
       {"collisions", collisions},
+      {"clearance", clearance.json()},
       {"hold", hold},
       {"events", events_json(sim)},
       {"simulated_s", sim.time()},
@@ -209,10 +210,6 @@ void add_fly(CLI::App& app, CommandList& commands) {
   command->add_option("--out", options->out, "report (JSON); stdout when omitted");
   command->add_option("--trace", options->trace, "per-tick trace (CSV)");
   command->add_option("--task", options->task, "task the camera looks at (default: the first)");
-  const std::map<std::string, PrimitiveKind> primitives = {{"position", PrimitiveKind::kPosition},
-                                                           {"velocity", PrimitiveKind::kVelocity}};
-  command->add_option("--primitive", options->primitive, "motion primitive")
-      ->transform(CLI::CheckedTransformer(primitives, CLI::ignore_case));
   command->add_option("--seed", options->seed, "simulator seed");
   command->add_option("--hold", options->hold, "seconds to hold at the last waypoint")
       ->check(CLI::Range(0.0, 3600.0));

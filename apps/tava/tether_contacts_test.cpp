@@ -170,8 +170,8 @@ TEST_F(TetherContactsTest, AContactOnAnObjectThatForbidsItExitsWithFour) {
   // indoor-mockup: only the two cardboard columns may be touched. Flying low behind the
   // exercise ball wraps the tether around it.
   const auto path = write("ball.txt",
-                          "# behind the exercise ball\n2.5 3.5 1.5\n1.2 5.0 1.0\n1.2 5.6 0.4\n"
-                          "1.7 5.7 0.4\n");
+                          "# behind the exercise ball\n2.5 3.5 1.5\n1.2 5.0 1.0\n1.0 5.8 0.5\n"
+                          "1.9 6.0 0.5\n");
   const CommandResult result =
       tava("tether contacts --scenario " + kIndoor + " --path " + path.string());
   EXPECT_EQ(result.exit_code, 4) << result.err;

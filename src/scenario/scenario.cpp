@@ -1,10 +1,13 @@
 #include "tava/scenario/scenario.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 
 #include "scenario/map_spec_reader.hpp"
 #include "scenario/risk_config_reader.hpp"
@@ -32,12 +35,22 @@ UgvSpec read_ugv(const YamlReader& ugv) {
 }
 
 UavSpec read_uav(const YamlReader& uav) {
-  uav.expect_keys({"radius", "max_tether_length", "max_elevation_rate", "max_azimuth_rate",
-                   "max_yaw_rate", "max_gimbal_rate", "max_reel_rate", "hover_height"});
+  uav.expect_keys({"radius", "body_radius", "max_tether_length", "max_elevation_rate",
+                   "max_azimuth_rate", "max_yaw_rate", "max_gimbal_rate", "max_reel_rate",
+                   "hover_height"});
   const auto positive = std::mem_fn(&YamlReader::positive_number);
   UavSpec spec;
   spec.radius =
       uav.optional_or("radius", spec.radius, std::mem_fn(&YamlReader::non_negative_number));
+  spec.body_radius = std::min(spec.body_radius, spec.radius);
+  if (const std::optional<YamlReader> body = uav.optional("body_radius")) {
+    spec.body_radius = body->positive_number();
+    if (spec.body_radius > spec.radius) {
+      body->fail(
+          fmt::format("must not exceed radius ({} m): the flight tolerance includes the airframe",
+                      spec.radius));
+    }
+  }
   spec.max_tether_length = uav.optional_or("max_tether_length", spec.max_tether_length, positive);
   spec.max_elevation_rate =
       uav.optional_or("max_elevation_rate", spec.max_elevation_rate, positive);

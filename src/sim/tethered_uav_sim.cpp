@@ -455,45 +455,47 @@ void TetheredUavSim::check_collision() {
       ((state_ == FlightState::kTakingOff || state_ == FlightState::kLanding) &&
        (position_ - reel_).norm() < config_.take_off_height);
   // Take-off and landing touch the platform's surroundings by design; they do not count.
-  const ObjectId object = near_platform ? kFreeSpace : overlapping_object(position_);
+  const ObjectId object =
+      near_platform ? kFreeSpace : nearest_obstacle(position_, uav_radius_).object;
   if (object != kFreeSpace && !in_collision_) {
     record(SimEvent::Kind::kCollision, position_, object);
   }
   in_collision_ = object != kFreeSpace;
 }
 
-ObjectId TetheredUavSim::overlapping_object(const Vec3& centre) const {
+TetheredUavSim::NearestObstacle TetheredUavSim::nearest_obstacle(const Vec3& centre,
+                                                                 double within) const {
+  NearestObstacle nearest{kFreeSpace, within};
   const GridGeometry& grid = map_.geometry();
   if (grid.voxel_count() == 0) {
-    return kFreeSpace;
+    return nearest;
   }
   const double resolution = grid.resolution;
   const Vec3 relative = (centre - grid.origin) / resolution;
-  Index3 nearest;
+  Index3 closest_voxel;
   for (int axis = 0; axis < 3; ++axis) {
-    nearest[axis] = static_cast<int>(
+    closest_voxel[axis] = static_cast<int>(
         std::clamp(std::floor(relative[axis]), 0.0, static_cast<double>(grid.dims[axis] - 1)));
   }
   // Every occupied cube is at least (its centre's distance from the nearest voxel's centre)
   // - (the UAV's distance from that centre) - (half the cube's diagonal) away.
   const double half_diagonal = 0.5 * std::sqrt(3.0) * resolution;
-  const double lower_bound = static_cast<double>(distance_.at(nearest)) -
-                             (centre - grid.center(nearest)).norm() - half_diagonal;
-  if (lower_bound > uav_radius_) {
-    return kFreeSpace;
+  const double lower_bound = static_cast<double>(distance_.at(closest_voxel)) -
+                             (centre - grid.center(closest_voxel)).norm() - half_diagonal;
+  if (lower_bound > within) {
+    return nearest;
   }
   Index3 low;
   Index3 high;
   for (int axis = 0; axis < 3; ++axis) {
     const double last = static_cast<double>(grid.dims[axis] - 1);
-    low[axis] = static_cast<int>(
-        std::clamp(std::floor(relative[axis] - uav_radius_ / resolution), 0.0, last));
-    high[axis] = static_cast<int>(
-        std::clamp(std::floor(relative[axis] + uav_radius_ / resolution), 0.0, last));
+    low[axis] =
+        static_cast<int>(std::clamp(std::floor(relative[axis] - within / resolution), 0.0, last));
+    high[axis] =
+        static_cast<int>(std::clamp(std::floor(relative[axis] + within / resolution), 0.0, last));
   }
-  // The exact sphere-cube test; the deepest overlap names the object.
-  ObjectId deepest = kFreeSpace;
-  double deepest_squared = uav_radius_ * uav_radius_;
+  // The exact point-cube distance; the nearest cube names the object.
+  double nearest_squared = within * within;
   for (int i = low.x(); i <= high.x(); ++i) {
     for (int j = low.y(); j <= high.y(); ++j) {
       for (int k = low.z(); k <= high.z(); ++k) {
@@ -508,14 +510,21 @@ ObjectId TetheredUavSim::overlapping_object(const Vec3& centre) const {
               {cube_low[axis] - centre[axis], 0.0, centre[axis] - (cube_low[axis] + resolution)});
           squared += outside * outside;
         }
-        if (squared < deepest_squared) {
-          deepest_squared = squared;
-          deepest = object;
+        if (squared < nearest_squared) {
+          nearest_squared = squared;
+          nearest.object = object;
         }
       }
     }
   }
-  return deepest;
+  if (nearest.object != kFreeSpace) {
+    nearest.distance = std::sqrt(nearest_squared);
+  }
+  return nearest;
+}
+
+double TetheredUavSim::obstacle_distance(double within) const {
+  return nearest_obstacle(position_, within).distance;
 }
 
 void TetheredUavSim::pop_contact() {

@@ -44,7 +44,8 @@ TensionEstimator::TensionEstimator(const TensionEstimateConfig& config)
 
 double TensionEstimator::update(const Eigen::Quaterniond& attitude, double elevation,
                                 double azimuth, double dt) {
-  if (!std::isfinite(dt) || dt < 0.0 || !(std::abs(std::cos(elevation)) >= config_.min_elevation_cos)) {
+  if (!std::isfinite(dt) || dt < 0.0 ||
+      !(std::abs(std::cos(elevation)) >= config_.min_elevation_cos)) {
     return tension_;
   }
   const Vec3 thrust_axis = attitude.normalized() * Vec3::UnitZ();

@@ -60,10 +60,10 @@ TEST(TensionFromLean, NoSolutionIsNaN) {
   EXPECT_TRUE(std::isnan(horizontal_tension_from_lean({-0.1, 0.0, 1.0}, 0.3, 0.0, kWeight)));
   EXPECT_TRUE(std::isnan(horizontal_tension_from_lean({0.0, 0.0, 1.0}, 0.3, 0.0, kWeight)));
   EXPECT_TRUE(std::isnan(horizontal_tension_from_lean({1.0, 0.0, 0.5}, 1.2, 0.0, kWeight)));
-  EXPECT_TRUE(std::isnan(
-      horizontal_tension_from_lean({0.1, 0.0, 1.0}, std::nan(""), 0.0, kWeight)));
-  EXPECT_TRUE(std::isnan(
-      horizontal_tension_from_lean(Vec3::Constant(std::nan("")), 0.3, 0.0, kWeight)));
+  EXPECT_TRUE(
+      std::isnan(horizontal_tension_from_lean({0.1, 0.0, 1.0}, std::nan(""), 0.0, kWeight)));
+  EXPECT_TRUE(
+      std::isnan(horizontal_tension_from_lean(Vec3::Constant(std::nan("")), 0.3, 0.0, kWeight)));
 }
 
 TEST(TensionEstimator, ConvergesFromThePriorThroughAttitudeNoise) {

@@ -48,6 +48,9 @@ struct UgvSpec {
 
 struct UavSpec {
   double radius = 0.3;               // flight tolerance: obstacles are inflated by this, metres
+  double body_radius = 0.2;          // the airframe's bounding sphere: what collides in the
+                                     // simulator, metres; at most `radius` (a smaller radius
+                                     // without a body_radius makes them equal)
   double max_tether_length = 10.0;   // metres of tether on the reel
   double max_elevation_rate = 0.25;  // rad/s (Fotokite limit)
   double max_azimuth_rate = 0.2;     // rad/s

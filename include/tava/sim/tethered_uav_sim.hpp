@@ -88,7 +88,8 @@ struct SimContact {
 // and both are ignored otherwise; after motor_stop() the UAV falls onto what lies below it.
 class TetheredUavSim final : public TetheredVehicle {
  public:
-  // `map` must outlive the simulator. The UAV starts perched on the reel.
+  // `map` must outlive the simulator. The UAV starts perched on the reel. `uav_radius` is the
+  // airframe's (what collides), not the planner's flight tolerance.
   TetheredUavSim(const VoxelMap& map, const Vec3& reel, double uav_radius, double max_tether_length,
                  const RateLimits& limits, const SimConfig& config);
 
@@ -108,6 +109,9 @@ class TetheredUavSim final : public TetheredVehicle {
   double tether_arc_length() const;           // true arc length, without encoder noise
   const std::vector<SimEvent>& events() const { return events_; }
   FlightState state() const { return state_; }
+  // The true distance from the UAV's centre to the nearest obstacle, exact up to `within`
+  // metres; `within` when nothing is nearer. A collision is this below the UAV's radius.
+  double obstacle_distance(double within) const;
 
  private:
   // What the tether keeps about each contact besides its point (parallel to contacts_).
@@ -131,7 +135,11 @@ class TetheredUavSim final : public TetheredVehicle {
   void slip_contacts(const Vec3& uav);
   Vec3 hold_within_length(const Vec3& uav);
   void check_collision();
-  ObjectId overlapping_object(const Vec3& centre) const;
+  struct NearestObstacle {
+    ObjectId object;  // kFreeSpace when nothing lies within the distance asked for
+    double distance;  // metres, from the centre to the object's nearest cube
+  };
+  NearestObstacle nearest_obstacle(const Vec3& centre, double within) const;
   double disturbance_weight() const;
   const Vec3& active_anchor() const;
   double static_length() const;
