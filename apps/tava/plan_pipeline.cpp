@@ -18,12 +18,13 @@ PlanningSetup::PlanningSetup(const LoadedMap& loaded)
   distance_ = compute_field(FieldName::kDistance, loaded, ms);
   visibility_ = compute_field(FieldName::kVisibility, loaded, ms);
   inflated_ = inflate_obstacles(loaded.map, distance_, loaded.scenario.uav.radius);
+  tether_map_ = with_tether_margin(loaded.map, loaded.scenario.uav.tether_margin);
   fields_ms_ = milliseconds_since(clock);
 }
 
 PlanningWorld PlanningSetup::world() const {
   const Scenario& scenario = loaded_.scenario;
-  return PlanningWorld{loaded_.map,
+  return PlanningWorld{tether_map_,
                        inflated_,
                        distance_,
                        visibility_,

@@ -6,6 +6,7 @@
 
 #include "cli_common.hpp"
 #include "tava/map/inflation.hpp"
+#include "tava/map/tether_margin.hpp"
 #include "tava/plan/task_planner.hpp"
 #include "tava/risk/risk_model.hpp"
 #include "tava/viewpoint/quality_map.hpp"
@@ -47,6 +48,7 @@ class PlanningSetup {
   const LoadedMap& loaded_;
   ScalarField distance_;
   ScalarField visibility_;
+  VoxelMap tether_map_;  // the map with a margin around objects that forbid contact
   InflatedMask inflated_;
   RiskModel model_;
   double fields_ms_ = 0.0;

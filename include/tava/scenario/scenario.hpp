@@ -52,6 +52,8 @@ struct UavSpec {
                                      // simulator, metres; at most `radius` (a smaller radius
                                      // without a body_radius makes them equal)
   double max_tether_length = 10.0;   // metres of tether on the reel
+  double tether_margin = 0.2;        // a planned tether passes objects that forbid contact by
+                                     // at least this, metres (tava/map/tether_margin.hpp)
   double max_elevation_rate = 0.25;  // rad/s (Fotokite limit)
   double max_azimuth_rate = 0.2;     // rad/s
   double max_yaw_rate = 0.4;         // rad/s
