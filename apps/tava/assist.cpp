@@ -254,20 +254,23 @@ int run_assist(const AssistOptions& options) {
   std::vector<std::vector<Vec3>> leg_paths;  // the polyline each leg's cross-track is against
   MissionExecutive mission(vehicle, planner, config);
   ClearanceRecord clearance(scenario.uav);
+  FlightTrace trace(options.flight.trace);
   const auto fly_clock = std::chrono::steady_clock::now();
-  const MissionReport report = mission.run(
-      options.tasks, [&](std::size_t leg, const Telemetry&, const FollowerStatus& status) {
-        if (leg == kNoLeg) return;
-        if (records.size() <= leg) records.resize(leg + 1);
-        LegRecord& record = records[leg];
-        const Vec3& truth = sim.true_position();
-        record.trajectory.push_back(truth);
-        record.tether = sim.tether_polyline();
-        clearance.add(sim, sim.telemetry_period());
-        if (status.waypoint >= 1 && !status.finished) {
-          record.localization.add((status.estimate - truth).norm());
-        }
-      });
+  const MissionReport report =
+      mission.run(options.tasks,
+                  [&](std::size_t leg, const Telemetry& telemetry, const FollowerStatus& status) {
+                    if (leg == kNoLeg) return;
+                    trace.add(telemetry, status, sim);
+                    if (records.size() <= leg) records.resize(leg + 1);
+                    LegRecord& record = records[leg];
+                    const Vec3& truth = sim.true_position();
+                    record.trajectory.push_back(truth);
+                    record.tether = sim.tether_polyline();
+                    clearance.add(sim, sim.telemetry_period());
+                    if (status.waypoint >= 1 && !status.finished) {
+                      record.localization.add((status.estimate - truth).norm());
+                    }
+                  });
   const double fly_ms = milliseconds_since(fly_clock);
   records.resize(report.legs.size());
   // Cross-track error of each leg's true trajectory against its planned polyline.

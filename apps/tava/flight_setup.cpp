@@ -1,10 +1,12 @@
 #include "flight_setup.hpp"
 
+#include <fmt/format.h>
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 namespace tava::cli {
@@ -26,6 +28,7 @@ void add_flight_options(CLI::App& command, FlightOptions& options) {
                                                            {"velocity", PrimitiveKind::kVelocity}};
   command.add_option("--primitive", options.primitive, "motion primitive")
       ->transform(CLI::CheckedTransformer(primitives, CLI::ignore_case));
+  command.add_option("--trace", options.trace, "per-tick trace (CSV)");
   command
       .add_option("--localization", options.localization,
                   "localization model: two-ended (catenary through both ends, tension from "
@@ -102,6 +105,30 @@ nlohmann::json ClearanceRecord::json() const {
           {"below_tolerance_s", below_tolerance_},
           {"tolerance_m", uav_.radius},
           {"body_m", uav_.body_radius}};
+}
+
+FlightTrace::FlightTrace(const std::string& path) {
+  if (path.empty()) {
+    return;
+  }
+  file_.open(path, std::ios::trunc);
+  if (!file_) {
+    throw std::runtime_error(path + ": cannot write");
+  }
+  file_ << "time_s,true_x,true_y,true_z,estimate_x,estimate_y,estimate_z,waypoint,"
+           "planned_contacts,wrapped_contacts,sim_contacts\n";
+}
+
+void FlightTrace::add(const Telemetry& telemetry, const FollowerStatus& status,
+                      const TetheredUavSim& sim) {
+  if (!file_.is_open()) {
+    return;
+  }
+  const Vec3& truth = sim.true_position();
+  file_ << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{}\n",
+                       telemetry.time, truth.x(), truth.y(), truth.z(), status.estimate.x(),
+                       status.estimate.y(), status.estimate.z(), status.waypoint,
+                       status.contact_count, status.wrapped_count, sim.tether_contacts().size());
 }
 
 nlohmann::json events_json(const TetheredUavSim& sim) {

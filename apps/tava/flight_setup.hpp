@@ -4,8 +4,10 @@
 #pragma once
 
 #include <cstdint>
+#include <fstream>
 #include <functional>
 #include <limits>
+#include <string>
 
 #include "cli_common.hpp"
 #include "tava/assist/executor.hpp"
@@ -20,6 +22,7 @@ namespace tava::cli {
 // The options both commands take (docs/formats.md, "tava fly").
 struct FlightOptions {
   PrimitiveKind primitive = PrimitiveKind::kPosition;  // --primitive position|velocity
+  std::string trace;  // --trace: the per-tick trace (CSV); none when empty
   LocalizationModel localization = LocalizationModel::kTwoEndedCatenary;  // --localization
   double hover_wander = SimConfig{}.hover_wander;                         // --hover-wander, metres
   double plausibility_margin = 1.0;  // m beyond the map an estimate may lie before it is a fault
@@ -64,6 +67,17 @@ class ClearanceRecord {
   UavSpec uav_;
   double min_ = std::numeric_limits<double>::infinity();
   double below_tolerance_ = 0.0;
+};
+
+// The per-tick trace CSV (docs/formats.md, "tava fly"); closed when `path` is empty.
+class FlightTrace {
+ public:
+  // Throws std::runtime_error naming the file when it cannot be written.
+  explicit FlightTrace(const std::string& path);
+  void add(const Telemetry& telemetry, const FollowerStatus& status, const TetheredUavSim& sim);
+
+ private:
+  std::ofstream file_;
 };
 
 // Every simulator event as JSON: time_s, kind, position, object (docs/formats.md, "tava fly").

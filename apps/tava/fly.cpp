@@ -30,7 +30,6 @@ struct FlyOptions {
   std::string scenario;
   std::string path;
   std::string out;
-  std::string trace;
   std::string task;
   std::uint64_t seed = 1;
   double hold = 0.0;
@@ -91,13 +90,7 @@ int run_fly(const FlyOptions& options) {
   start = std::chrono::steady_clock::now();
   FlightRecord record;
   ClearanceRecord clearance(scenario.uav);
-  std::ofstream trace;
-  if (!options.trace.empty()) {
-    trace.open(options.trace, std::ios::trunc);
-    if (!trace) throw std::runtime_error(options.trace + ": cannot write");
-    trace << "time_s,true_x,true_y,true_z,estimate_x,estimate_y,estimate_z,waypoint,"
-             "planned_contacts,wrapped_contacts,sim_contacts\n";
-  }
+  FlightTrace trace(options.flight.trace);
   const ExecutionResult take_off = executor.take_off();
   ExecutionResult flight = take_off;
   if (take_off.outcome == ExecutionOutcome::kCompleted) {
@@ -119,13 +112,7 @@ int run_fly(const FlyOptions& options) {
       }
       if (status.used_position_in_cone) ++record.cone_ticks;
       record.max_follower_contacts = std::max(record.max_follower_contacts, status.contact_count);
-      if (trace.is_open()) {
-        trace << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{}\n",
-                             telemetry.time, truth.x(), truth.y(), truth.z(), status.estimate.x(),
-                             status.estimate.y(), status.estimate.z(), status.waypoint,
-                             status.contact_count, status.wrapped_count,
-                             sim.tether_contacts().size());
-      }
+      trace.add(telemetry, status, sim);
     };
     flight = executor.follow(plan.waypoints, view_target, options.hold, observe);
   }
@@ -208,7 +195,6 @@ void add_fly(CLI::App& app, CommandList& commands) {
   command->add_option("--path", options->path, "path file: one waypoint 'x y z' per line")
       ->required();
   command->add_option("--out", options->out, "report (JSON); stdout when omitted");
-  command->add_option("--trace", options->trace, "per-tick trace (CSV)");
   command->add_option("--task", options->task, "task the camera looks at (default: the first)");
   command->add_option("--seed", options->seed, "simulator seed");
   command->add_option("--hold", options->hold, "seconds to hold at the last waypoint")

@@ -21,13 +21,15 @@ VoxelMap reference_margin(const VoxelMap& map, double margin) {
     if (map.occupied(free)) {
       continue;
     }
-    const Vec3 free_low = grid.center(grid.voxel_of_index(free)) - Vec3::Constant(0.5 * grid.resolution);
+    const Vec3 free_low =
+        grid.center(grid.voxel_of_index(free)) - Vec3::Constant(0.5 * grid.resolution);
     for (std::size_t other = 0; other < grid.voxel_count(); ++other) {
       const ObjectId object = map.object_at(other);
       if (object == kFreeSpace || map.object(object).tether_contact_allowed) {
         continue;
       }
-      const Vec3 low = grid.center(grid.voxel_of_index(other)) - Vec3::Constant(0.5 * grid.resolution);
+      const Vec3 low =
+          grid.center(grid.voxel_of_index(other)) - Vec3::Constant(0.5 * grid.resolution);
       double squared = 0.0;
       for (int axis = 0; axis < 3; ++axis) {
         const double gap = std::max({0.0, low[axis] - (free_low[axis] + grid.resolution),

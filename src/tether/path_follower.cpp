@@ -21,6 +21,9 @@ constexpr double kRateDifferenceStep = 1e-4;
 // Below this |(contact - below) x (next - contact)|, in square metres, a planned contact does
 // not bend the tether enough to tell its sides apart.
 constexpr double kParallelBend = 1e-9;
+// How far beyond its ends an edge still counts as wrapped by a line passing it, metres: the
+// edges come from voxels, the tether has a thickness.
+constexpr double kEdgeExtentSlack = 0.05;
 // The free length the direction of the free segment is read at when the reading is shorter
 // than the stack's static length (the two-ended model's chord direction depends on it), m.
 constexpr double kMinFreeLength = 1e-3;
@@ -77,6 +80,7 @@ PathFollower::PathFollower(std::vector<PlannedWaypoint> path, const Vec3& view_t
       stack_(path_.empty() || path_.front().stack.empty() ? Vec3::Zero()
                                                           : path_.front().stack.front().point),
       anchored_(stack_),
+      last_wrapped_(stack_),
       position_(config.position, limits) {
   if (path_.empty()) {
     throw std::invalid_argument("PathFollower: the path is empty");
@@ -252,30 +256,78 @@ ContactStack PathFollower::reanchor(const ContactStack& base, std::size_t source
   return moved;
 }
 
-std::size_t PathFollower::candidate_source() const {
+PathFollower::Candidates PathFollower::candidates() const {
   const std::size_t current = status_.waypoint;
-  if (current == 0 || !config_.check_wrap_side) {
-    return current;  // without the side test, nothing could tell the popped contact released
-  }
-  // After a planned pop the tether may still wrap the popped contact: the previous waypoint's
-  // stack, which extends the current one, is then the candidate.
   const std::vector<ContactPoint>& now = path_[current].stack;
-  const std::vector<ContactPoint>& before = path_[current - 1].stack;
-  if (before.size() <= now.size()) {
-    return current;
+  if (!config_.check_wrap_side) {
+    return {current, now.size()};  // without the side test, nothing could tell a release
+  }
+  // After planned pops the tether may still wrap what it wrapped, however many waypoints ago
+  // the plan let it go, and may wrap it again: while the current stack is a prefix of the
+  // deepest stack the tether has wrapped since the plan last diverged, that stack is the
+  // candidate, and the side test decides.
+  const std::vector<ContactPoint>& kept = path_[kept_source_].stack;
+  if (kept_count_ + 1 <= now.size()) {
+    return {current, now.size()};
   }
   for (std::size_t entry = 1; entry < now.size(); ++entry) {
-    if (!same_contact(now[entry], before[entry])) {
-      return current;
+    if (!same_contact(now[entry], kept[entry])) {
+      return {current, now.size()};
     }
   }
-  return current - 1;
+  return {kept_source_, kept_count_ + 1};
 }
 
-ContactStack PathFollower::wrapped_prefix(std::size_t source, const TetherReading& reading) const {
-  const std::vector<ContactPoint>& entries = path_[source].stack;
+bool PathFollower::wraps(const Candidates& candidates, std::size_t top,
+                         const TetherReading& reading) const {
+  const std::vector<ContactPoint>& entries = path_[candidates.source].stack;
+  const Vec3& below = entries[top - 1].point;
+  // The UAV where it would be were the tether not wrapped here: the sensed direction with the
+  // free length from the anchor below (only this reading is right when the answer is no).
+  const double free_length =
+      std::max(reading.arc_length - entries[top - 1].static_length, kMinFreeLength);
+  const Vec3 unwrapped =
+      below + to_cartesian(chord_of_free_segment({free_length, reading.elevation, reading.azimuth},
+                                                 config_.localization, reading.catenary_parameter));
+  const Vec3 outgoing = (unwrapped - below).normalized();
+  // A contact the tether wrapped last tick releases only once the bend has opened past
+  // straight by release_side (the tether's own hysteresis); a new one wraps at straight.
+  const bool was_wrapped = top <= last_wrapped_.contact_count() &&
+                           same_contact(last_wrapped_.entries()[top], entries[top]);
+  const double threshold = was_wrapped ? config_.release_side : config_.unwrapped_side;
+  if (outgoing.dot(wrap_sides_[candidates.source][top]) < -threshold) {
+    return false;
+  }
+  // On the wrapped side of the plane, but the tether touches the edge only if the straight
+  // line from the anchor below passes the edge within its extent, and before the UAV.
+  const std::optional<ContactEdge>& edge = edges_[candidates.source][top];
+  if (!edge || was_wrapped) {
+    return true;
+  }
+  const Vec3 along = edge->high - edge->low;
+  const Vec3 line = unwrapped - below;
+  const Vec3 between = below - edge->low;
+  const double a = line.dot(line);
+  const double b = line.dot(along);
+  const double c = along.dot(along);
+  const double d = line.dot(between);
+  const double e = along.dot(between);
+  const double denominator = a * c - b * b;
+  if (!(denominator > kParallelBend * a * c)) {
+    return true;  // the line runs along the edge: no better answer than the side
+  }
+  const double on_line = (b * e - c * d) / denominator;
+  const double on_edge = (a * e - b * d) / denominator;
+  const double slack = kEdgeExtentSlack / std::sqrt(c);
+  return on_line > 0.0 && on_line <= 1.0 + kEdgeExtentSlack / std::sqrt(a) && on_edge >= -slack &&
+         on_edge <= 1.0 + slack;
+}
+
+ContactStack PathFollower::wrapped_prefix(const Candidates& candidates,
+                                          const TetherReading& reading) const {
+  const std::vector<ContactPoint>& entries = path_[candidates.source].stack;
   ContactStack wrapped(stack_.reel());
-  for (std::size_t entry = 1; entry < entries.size(); ++entry) {
+  for (std::size_t entry = 1; entry < candidates.count; ++entry) {
     if (entries[entry].static_length > reading.arc_length + kFreeLengthTolerance) {
       break;  // the reading cannot reach this contact
     }
@@ -285,29 +337,18 @@ ContactStack PathFollower::wrapped_prefix(std::size_t source, const TetherReadin
     return wrapped;
   }
   // The tether wraps the top contact only if the UAV is on the wrapped side of the plane it
-  // sweeps across (wrap_sides_); on the other side the tether still runs straight from the
-  // anchor below (not wrapped yet, or released). The direction is read as if it were not
-  // wrapped (the free length from the anchor below sets the sag correction): only that
-  // reading is right when the answer is "not wrapped". No map is needed.
-  while (wrapped.contact_count() > 0) {
-    const std::size_t top = wrapped.contact_count();
-    const double free_length =
-        std::max(reading.arc_length - entries[top - 1].static_length, kMinFreeLength);
-    const Vec3 outgoing =
-        to_cartesian(chord_of_free_segment({free_length, reading.elevation, reading.azimuth},
-                                           config_.localization, reading.catenary_parameter))
-            .normalized();
-    if (!(outgoing.dot(wrap_sides_[source][top]) < -config_.unwrapped_side)) {
-      break;
-    }
+  // sweeps across (wrap_sides_); on the other side it still runs straight from the anchor
+  // below (not wrapped yet, or released). No map is needed.
+  while (wrapped.contact_count() > 0 && !wraps(candidates, wrapped.contact_count(), reading)) {
     wrapped.pop();
   }
   return wrapped;
 }
 
 Vec3 PathFollower::locate(const TetherReading& reading) {
-  const std::size_t source = candidate_source();
-  const ContactStack wrapped = wrapped_prefix(source, reading);
+  const Candidates candidates = this->candidates();
+  const std::size_t source = candidates.source;
+  const ContactStack wrapped = wrapped_prefix(candidates, reading);
   anchored_ = reanchor(wrapped, source, reading);
   Vec3 estimate = localize(anchored_, reading, config_.localization);
   if (!estimate.allFinite() && wrapped.contact_count() > 0) {
@@ -318,7 +359,15 @@ Vec3 PathFollower::locate(const TetherReading& reading) {
   // restart when that changes.
   if (anchored_.contact_count() != wrapped_count_) {
     position_.reset();
-    wrapped_count_ = anchored_.contact_count();
+  }
+  wrapped_count_ = anchored_.contact_count();
+  last_wrapped_ = wrapped;
+  // The deepest stack wrapped since the plan last diverged stays a candidate.
+  if (source == kept_source_) {
+    kept_count_ = std::max(kept_count_, wrapped.contact_count());
+  } else {
+    kept_source_ = source;
+    kept_count_ = wrapped.contact_count();
   }
   status_.contact_shift = (anchored_.active().point - wrapped.active().point).norm();
   return estimate;

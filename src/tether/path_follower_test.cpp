@@ -516,6 +516,54 @@ TEST(PathFollower, LocalizesWithTheContactsTheTetherWraps) {
   }
 }
 
+// The tether's own hysteresis, and a contact the plan let go: the follower keeps a wrapped
+// contact until the free segment is back past straight by release_side, keeps it after the
+// plan's pop while the tether still wraps it, and takes it again when the UAV crosses back.
+TEST(PathFollower, KeepsAndRetakesContactsThePlanLetGo) {
+  const Vec3 reel = Vec3::Zero();
+  const Vec3 contact(2.0, 0.0, 1.0);
+  ContactStack wrapped_stack(reel);
+  wrapped_stack.push(contact, 1);
+  const Vec3 after = contact + Vec3(1.0, 0.5, 0.5 * std::hypot(1.0, 0.5));
+  std::vector<PlannedWaypoint> path = plan(wrapped_stack, {after});
+  path.push_back(plan(ContactStack(reel), {Vec3(1.0, -1.0, 1.0)})[0]);  // the plan pops
+  const auto reading_at = [&](const Vec3& uav, bool around) {
+    const Vec3 anchor = around ? contact : reel;
+    const TetherCoordinates free = to_tether(uav - anchor);
+    return TetherReading{(around ? contact.norm() : 0.0) + free.length, free.elevation,
+                         free.azimuth};
+  };
+  // Straight from the reel, just past the wrap plane (y = 0 through the reel and the vertical
+  // edge) on the unwrapped side: about 1 degree, within the 3 degree release.
+  const Vec3 barely(3.0, -0.05, 1.5);
+  const Vec3 clearly(3.0, -0.5, 1.5);
+  PathFollowerConfig config;
+  config.localization = LocalizationModel::kStraight;
+  config.require_view_on_target = false;
+  config.acceptance_radius = 0.01;
+  config.contact_feedback.edge = [](const ContactPoint& point) -> std::optional<ContactEdge> {
+    return ContactEdge{{point.point.x(), point.point.y(), 0.0},
+                       {point.point.x(), point.point.y(), 3.0}};
+  };
+  PathFollower follower(path, Vec3(5.0, 0.0, 0.0), RateLimits{}, config);
+  follower.tick(reading_at(after, true), {}, kTick);  // reaches waypoint 0, wrapped
+  ASSERT_EQ(follower.status().waypoint, 1U);
+  EXPECT_EQ(follower.status().contact_count, 0U);  // the plan has let the contact go
+  follower.tick(reading_at(after, true), {}, kTick);
+  EXPECT_EQ(follower.status().wrapped_count, 1U);  // the tether has not
+  EXPECT_LT((follower.status().estimate - after).norm(), 1e-6);
+  follower.tick(reading_at(barely, false), {}, kTick);
+  EXPECT_EQ(follower.status().wrapped_count, 1U);  // within the release hysteresis
+  follower.tick(reading_at(clearly, false), {}, kTick);
+  EXPECT_EQ(follower.status().wrapped_count, 0U);
+  EXPECT_LT((follower.status().estimate - clearly).norm(), 1e-9);
+  follower.tick(reading_at(barely, false), {}, kTick);
+  EXPECT_EQ(follower.status().wrapped_count, 0U);  // released: back on the wrap side needed
+  follower.tick(reading_at(after, true), {}, kTick);
+  EXPECT_EQ(follower.status().wrapped_count, 1U);  // wrapped again
+  EXPECT_LT((follower.status().estimate - after).norm(), 1e-6);
+}
+
 TEST(PathFollower, BadConstruction) {
   EXPECT_THROW(PathFollower({}, Vec3::Zero(), RateLimits{}), std::invalid_argument);
   PlannedWaypoint no_stack;

@@ -47,12 +47,15 @@ struct PathFollowerConfig {
   VelocityControlConfig velocity;
   ViewControlConfig view;
   ContactFeedbackConfig contact_feedback;
-  // Localize (and fly) with only the planned contacts the tether wraps: the top one counts
-  // once the free segment leaves it on the side the plan bends to, by more than
-  // `unwrapped_side` (the sine of the angle past straight, about 1 degree). The plan switches
-  // contacts per waypoint; the tether when the UAV crosses the wrap line.
+  // Localize (and fly) with only the planned contacts the tether wraps (the plan switches
+  // contacts per waypoint; the tether when the UAV crosses the wrap line). A contact counts
+  // as wrapped while the free segment, read as if it were not, leaves on the side the plan
+  // bends to: a new one once past straight by more than `unwrapped_side`, one wrapped last
+  // tick until it is back past straight by more than `release_side` (sines of the angles;
+  // 0.05 is the simulator's 3 degree release). docs/architecture.md, "Which contacts".
   bool check_wrap_side = true;
   double unwrapped_side = 0.0;
+  double release_side = 0.05;
 };
 
 struct FollowerCommand {
@@ -103,12 +106,22 @@ class PathFollower {
   // feedback (kept in anchored_, and what the loops fly about); NaN when the reading is
   // negative.
   Vec3 locate(const TetherReading& reading);
-  // Whose planned stack holds the candidate contacts: the current waypoint's or, just after a
-  // planned pop, the previous one's (the tether may not have released the contact yet).
-  std::size_t candidate_source() const;
-  // The deepest prefix of waypoint `source`'s planned stack the reading reaches, less the top
-  // contacts the free segment does not bend around (check_wrap_side).
-  ContactStack wrapped_prefix(std::size_t source, const TetherReading& reading) const;
+  // The contacts the tether may wrap: the first `count` entries (reel included) of waypoint
+  // `source`'s planned stack.
+  struct Candidates {
+    std::size_t source;
+    std::size_t count;
+  };
+  // The current waypoint's stack or, after planned pops, the deepest stack the tether wrapped
+  // since the plan last diverged (it may not have released those contacts, or may wrap them
+  // again).
+  Candidates candidates() const;
+  // Whether the tether wraps candidate `top` (the reading's free segment leaves it on the
+  // wrapped side; for a contact not wrapped last tick, also past its edge's extent).
+  bool wraps(const Candidates& candidates, std::size_t top, const TetherReading& reading) const;
+  // The deepest prefix of the candidates the reading reaches, less the top contacts the tether
+  // does not wrap (check_wrap_side).
+  ContactStack wrapped_prefix(const Candidates& candidates, const TetherReading& reading) const;
   // `base` (a prefix of waypoint `source`'s stack) with each contact that has an edge moved to
   // where a taut frictionless tether lies.
   ContactStack reanchor(const ContactStack& base, std::size_t source,
@@ -122,6 +135,9 @@ class PathFollower {
   ContactStack stack_;
   ContactStack anchored_;          // what the UAV is localized with and the loops fly about
   std::size_t wrapped_count_ = 0;  // contacts on anchored_ at the last tick
+  ContactStack last_wrapped_;      // last tick's wrapped contacts, as planned (not moved)
+  std::size_t kept_source_ = 0;    // the deepest stack wrapped since the plan diverged: whose
+  std::size_t kept_count_ = 0;     // and how many contacts of it
   // The edge of every planned contact, per waypoint and stack entry (entry 0, the reel: none).
   std::vector<std::vector<std::optional<ContactEdge>>> edges_;
   // At every planned contact, per waypoint and stack entry, the unit normal of the plane the
