@@ -42,6 +42,8 @@ RUNS = (
 
 def fly(tava, work, index, scenario, arguments):
     out = work / f"assist-{index}-{scenario}.json"
+    if not isinstance(index, int):
+        out = work / f"assist-{index}.json"
     command = [str(tava), "--quiet", "assist", "--scenario",
                str(ROOT / "scenarios" / f"{scenario}.yaml"), *arguments, "--out", str(out)]
     done = subprocess.run(command, capture_output=True, text=True, check=False)
@@ -58,8 +60,18 @@ def row(name, purpose, report):
     cross = ", ".join(f"{leg['cross_track_error_m']['mean']:.2f}" for leg in transits) or "–"
     return (f"| {name} | {purpose} | {report['outcome']} | {len(report['tasks_served'])}/"
             f"{len(report['tasks'])} | {risks} | {lengths} | {contacts} | {cross} | "
-            f"{report['collisions']} | {report['contacts']['formed']} | "
+            f"{report['collisions']} | {closest(report)} | {report['contacts']['formed']} | "
             f"{'yes' if report['landed'] else 'no'} | {report['simulated_s']:.0f} s |")
+
+
+def closest(report):
+    clearance = report["clearance"]
+    return "–" if clearance["min_m"] is None else f"{clearance['min_m']:.2f}"
+
+
+# The runs that come closest to obstacles, flown again with other seeds.
+SEEDED = ("indoor, paper's viewpoints", "disaster city")
+SEEDS = range(1, 7)
 
 
 def main():
@@ -80,14 +92,33 @@ def main():
                        "cross-track error of the true trajectory; for the whole mission: the "
                        "UAV's collisions and the contacts the simulated tether formed."), "",
              "| run | what it stands for | outcome | tasks | risk | waypoints | contacts | "
-             "cross-track (m) | collisions | contacts formed | landed | flown |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "cross-track (m) | collisions | closest (m) | contacts formed | landed | flown |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for index, (name, scenario, extra, purpose) in enumerate(RUNS):
         print(f"flying {name}", file=sys.stderr, flush=True)
         report = fly(arguments.tava, arguments.work, index, scenario, extra)
         lines.append(row(name, purpose, report))
         if report["reason"]:
-            lines.append(f"| | reason: {report['reason']} | | | | | | | | | | |")
+            lines.append(f"| | reason: {report['reason']} | | | | | | | | | | | |")
+    lines += ["", paragraph("Closest: the nearest the true UAV's centre came to an obstacle over "
+                            "the mission; a collision is the airframe (`body_radius`, 0.2 m) "
+                            "touching one, while the plan keeps the flight tolerance (0.4 m in "
+                            "these scenarios) clear. The two runs that come closest, with "
+                            f"seeds {SEEDS.start} to {SEEDS.stop - 1}:"), "",
+              "| run | seed | outcome | collisions | closest (m) | s inside the tolerance | "
+              "contacts formed | largest localization error (m) |",
+              "|---|---|---|---|---|---|---|---|"]
+    for name, scenario, extra, _ in RUNS:
+        if name not in SEEDED:
+            continue
+        for seed in SEEDS:
+            print(f"flying {name}, seed {seed}", file=sys.stderr, flush=True)
+            report = fly(arguments.tava, arguments.work, f"seed-{seed}-{scenario}", scenario,
+                         [*extra, "--seed", str(seed)])
+            worst = max(leg["localization_error_m"]["max"] for leg in report["legs"])
+            lines.append(f"| {name} | {seed} | {report['outcome']} | {report['collisions']} | "
+                         f"{closest(report)} | {report['clearance']['below_tolerance_s']:.1f} | "
+                         f"{report['contacts']['formed']} | {worst:.2f} |")
     lines += ["", END, ""]
     section = "\n".join(lines)
     write_section(arguments.out, section, BEGIN, END)
