@@ -6,6 +6,8 @@
 //   BM_LocalizeStraight            the same readings, straight-tether model
 //   BM_LocalizeCatenaryNumerical   the slow reference (bisection on the curve's tangent and
 //                                  Simpson's rule for the arc), one reading
+//   BM_LocalizeTwoEnded            localize() with the two-ended catenary (a = 3.2 m)
+//   BM_LocalizeTwoEndedNumerical   its slow reference (RK4 along the curve), one reading
 //   BM_PathFollowerTick            one PathFollower::tick: stack sync (2 contacts), catenary
 //                                  localization, position primitive, view control
 //   BM_PathFollowerTickVelocity    the same with the velocity primitive (inverse Jacobian and
@@ -57,9 +59,15 @@ const std::vector<TetherReading>& readings() {
   return made;
 }
 
+// The simulator's default tether: 0.19 N over 0.0061 kg/m.
+constexpr double kCatenaryParameter = 3.18;
+
 void run_localize(benchmark::State& state, LocalizationModel model) {
   const ContactStack stack = two_contact_stack();
-  const std::vector<TetherReading>& samples = readings();
+  std::vector<TetherReading> samples = readings();
+  for (TetherReading& reading : samples) {
+    reading.catenary_parameter = kCatenaryParameter;
+  }
   std::size_t index = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(localize(stack, samples[index], model));
@@ -92,6 +100,27 @@ void BM_LocalizeCatenaryNumerical(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_LocalizeCatenaryNumerical)->Unit(benchmark::kMicrosecond);
+
+void BM_LocalizeTwoEnded(benchmark::State& state) {
+  run_localize(state, LocalizationModel::kTwoEndedCatenary);
+}
+BENCHMARK(BM_LocalizeTwoEnded);
+
+void BM_LocalizeTwoEndedNumerical(benchmark::State& state) {
+  const ContactStack stack = two_contact_stack();
+  const std::vector<TetherReading>& samples = readings();
+  std::size_t index = 0;
+  for (auto _ : state) {
+    const TetherReading& reading = samples[index];
+    const TetherCoordinates chord = reference::two_ended_chord_numerical(
+        {reading.arc_length - stack.static_length(), reading.elevation, reading.azimuth},
+        kCatenaryParameter);
+    benchmark::DoNotOptimize(Vec3(stack.active().point + to_cartesian(chord)));
+    index = (index + 1) & (kReadingCount - 1);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_LocalizeTwoEndedNumerical)->Unit(benchmark::kMicrosecond);
 
 // A path whose waypoints all lie beyond the two contacts and far from every reading's
 // position, so that the follower keeps flying to waypoint 0 through every tick.

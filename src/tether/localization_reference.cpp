@@ -51,4 +51,40 @@ TetherCoordinates catenary_chord_numerical(const TetherCoordinates& sensed) {
           sensed.azimuth};
 }
 
+TetherCoordinates two_ended_chord_numerical(const TetherCoordinates& sensed,
+                                            double catenary_parameter) {
+  constexpr int kSteps = 20000;
+  // Walking back from the UAV along the arc, the tangent's angle phi falls at the catenary's
+  // curvature, d phi / ds = cos^2(phi) / a; the displacement is the tangent times ds. RK4 on
+  // (phi, x, y).
+  struct State {
+    double angle;
+    double across;
+    double up;
+  };
+  const auto rate = [catenary_parameter](const State& state) {
+    const double cosine = std::cos(state.angle);
+    return State{-cosine * cosine / catenary_parameter, -cosine, -std::sin(state.angle)};
+  };
+  const auto advance = [](const State& state, const State& change, double step) {
+    return State{state.angle + change.angle * step, state.across + change.across * step,
+                 state.up + change.up * step};
+  };
+  const double step = sensed.length / kSteps;
+  State state{sensed.elevation, 0.0, 0.0};
+  for (int n = 0; n < kSteps; ++n) {
+    const State k1 = rate(state);
+    const State k2 = rate(advance(state, k1, step / 2.0));
+    const State k3 = rate(advance(state, k2, step / 2.0));
+    const State k4 = rate(advance(state, k3, step));
+    state.angle += step / 6.0 * (k1.angle + 2.0 * k2.angle + 2.0 * k3.angle + k4.angle);
+    state.across += step / 6.0 * (k1.across + 2.0 * k2.across + 2.0 * k3.across + k4.across);
+    state.up += step / 6.0 * (k1.up + 2.0 * k2.up + 2.0 * k3.up + k4.up);
+  }
+  // The walk ended at the anchor: the chord from there to the UAV is its reverse.
+  const double across = -state.across;
+  const double up = -state.up;
+  return {std::hypot(across, up), std::atan2(up, across), sensed.azimuth};
+}
+
 }  // namespace tava::reference

@@ -15,4 +15,11 @@ namespace tava::reference {
 // curve itself are used, none of the closed forms under test.
 TetherCoordinates catenary_chord_numerical(const TetherCoordinates& sensed);
 
+// The chord of a free segment hanging as a catenary of parameter a (any vertex), from its arc
+// length and its tangent at the UAV end: the curve is walked back from the UAV by RK4 on its
+// curvature, d phi / ds = cos^2(phi) / a, for the arc length (20,000 steps). Shares nothing
+// with the closed forms but that the curve is a catenary.
+TetherCoordinates two_ended_chord_numerical(const TetherCoordinates& sensed,
+                                            double catenary_parameter);
+
 }  // namespace tava::reference

@@ -269,6 +269,21 @@ TEST(TwoEndedCatenary, InvertsTheHangingTetherExactly) {
   }
 }
 
+TEST(TwoEndedCatenary, MatchesTheNumericalCatenaryOnRandomReadings) {
+  Rng rng = make_rng(23);
+  std::uniform_real_distribution<double> length(0.1, 6.0);
+  std::uniform_real_distribution<double> elevation(-1.4, 1.5);
+  std::uniform_real_distribution<double> log_parameter(std::log(0.5), std::log(100.0));
+  for (int trial = 0; trial < 60; ++trial) {
+    const TetherCoordinates sensed{length(rng), elevation(rng), 0.4};
+    const double a = std::exp(log_parameter(rng));
+    const Vec3 fast =
+        to_cartesian(chord_of_free_segment(sensed, LocalizationModel::kTwoEndedCatenary, a));
+    const Vec3 slow = to_cartesian(reference::two_ended_chord_numerical(sensed, a));
+    ASSERT_LT((fast - slow).norm(), 1e-8 * (1.0 + sensed.length)) << trial << " a=" << a;
+  }
+}
+
 TEST(TwoEndedCatenary, WhereTheHalfCatenaryOverCorrects) {
   // A UAV 2 m up and 1 m across its anchor hangs on the rising branch of a taut tether
   // (a = 3.2 m, the simulator's default): the half-catenary, which puts the vertex at the
