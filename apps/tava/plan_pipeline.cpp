@@ -18,7 +18,8 @@ PlanningSetup::PlanningSetup(const LoadedMap& loaded)
   distance_ = compute_field(FieldName::kDistance, loaded, ms);
   visibility_ = compute_field(FieldName::kVisibility, loaded, ms);
   inflated_ = inflate_obstacles(loaded.map, distance_, loaded.scenario.uav.radius);
-  tether_map_ = with_tether_margin(loaded.map, loaded.scenario.uav.tether_margin);
+  tether_map_ = with_tether_margin(loaded.map, loaded.scenario.uav.tether_margin,
+                                   {loaded.scenario.ugv.reel_position()});
   fields_ms_ = milliseconds_since(clock);
 }
 

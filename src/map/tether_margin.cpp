@@ -1,12 +1,15 @@
 #include "tava/map/tether_margin.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <optional>
 #include <stdexcept>
 
 namespace tava {
 
-VoxelMap with_tether_margin(const VoxelMap& map, double margin) {
+VoxelMap with_tether_margin(const VoxelMap& map, double margin,
+                            const std::vector<Vec3>& keep_free) {
   if (!std::isfinite(margin) || margin < 0.0) {
     throw std::invalid_argument("with_tether_margin: the margin must be finite and >= 0");
   }
@@ -14,6 +17,12 @@ VoxelMap with_tether_margin(const VoxelMap& map, double margin) {
   const GridGeometry& grid = map.geometry();
   if (margin == 0.0 || grid.voxel_count() == 0) {
     return grown;
+  }
+  std::vector<std::uint8_t> kept(grid.voxel_count(), 0);
+  for (const Vec3& point : keep_free) {
+    if (const std::optional<Index3> voxel = grid.voxel_containing(point)) {
+      kept[grid.index(*voxel)] = 1;
+    }
   }
   const double resolution = grid.resolution;
   // Two cubes k voxels apart along an axis are (|k| - 1) voxels apart there; a neighbour is
@@ -30,7 +39,8 @@ VoxelMap with_tether_margin(const VoxelMap& map, double margin) {
           for (int dj = -reach; dj <= reach; ++dj) {
             for (int dk = -reach; dk <= reach; ++dk) {
               const Index3 neighbour(i + di, j + dj, k + dk);
-              if (!grid.contains(neighbour) || grown.occupied(neighbour)) {
+              if (!grid.contains(neighbour) || grown.occupied(neighbour) ||
+                  kept[grid.index(neighbour)] != 0) {
                 continue;
               }
               double gap_squared = 0.0;

@@ -84,6 +84,11 @@ TEST(TetherMargin, GrowsForbiddenObjectsOnlyAndKeepsTheRest) {
   // The column allows contact: unchanged.
   EXPECT_EQ(grown.object_at(Index3(5, 4, 4)), kFreeSpace);
   EXPECT_EQ(grown.object_at(Index3(6, 4, 4)), allowed);
+  // The reel's voxel stays free, however near.
+  const Vec3 reel = grid.center(Index3(3, 4, 4));
+  const VoxelMap around_reel = with_tether_margin(map, 0.1, {reel});
+  EXPECT_EQ(around_reel.object_at(Index3(3, 4, 4)), kFreeSpace);
+  EXPECT_EQ(around_reel.object_at(Index3(3, 4, 5)), forbidden);
   // No margin: the same map; a bad one: an error.
   EXPECT_EQ(with_tether_margin(map, 0.0).voxels(), map.voxels());
   EXPECT_THROW(with_tether_margin(map, -0.1), std::invalid_argument);

@@ -21,6 +21,8 @@ constexpr double kRateDifferenceStep = 1e-4;
 // Below this |(contact - below) x (next - contact)|, in square metres, a planned contact does
 // not bend the tether enough to tell its sides apart.
 constexpr double kParallelBend = 1e-9;
+// Below this sine squared of the angle between them, a line and an edge count as parallel.
+constexpr double kParallelLines = 1e-12;
 // How far beyond its ends an edge still counts as wrapped by a line passing it, metres: the
 // edges come from voxels, the tether has a thickness.
 constexpr double kEdgeExtentSlack = 0.05;
@@ -313,7 +315,7 @@ bool PathFollower::wraps(const Candidates& candidates, std::size_t top,
   const double d = line.dot(between);
   const double e = along.dot(between);
   const double denominator = a * c - b * b;
-  if (!(denominator > kParallelBend * a * c)) {
+  if (!(denominator > kParallelLines * a * c)) {
     return true;  // the line runs along the edge: no better answer than the side
   }
   const double on_line = (b * e - c * d) / denominator;
