@@ -20,6 +20,8 @@ namespace {
 constexpr int kComponents = kMoveCount + 1;  // one per incoming move, plus "started here"
 constexpr double kUnreached = std::numeric_limits<double>::infinity();
 constexpr auto kStartSlot = static_cast<std::size_t>(kNoMove);
+// open_targets of a voxel not expanded yet: no move bit is this high (there are 26).
+constexpr std::uint32_t kMovesUnknown = std::uint32_t{1} << 31U;
 
 // The flat index change of each move on `geometry`'s grid.
 std::array<std::ptrdiff_t, kMoveCount> flat_steps(const GridGeometry& geometry) {
@@ -78,7 +80,6 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
           costs.action_cost(previous, move);
     }
   }
-  const std::vector<std::uint32_t> allowed = plan_detail::allowed_moves(free);
   // An allowed move never leaves the grid, so its flat index change finds the neighbour.
   const std::array<std::ptrdiff_t, kMoveCount> flat_step = flat_steps(geometry);
   const double max_cost = -std::log1p(-config.max_risk);
@@ -91,13 +92,14 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
   RiskField field;
   field.geometry_ = geometry;
   field.start_ = geometry.voxel_of_index(start_index);
-  field.cost_.assign(component_count, kUnreached);
-  field.parent_.assign(component_count, 0);
-  field.anchor_.assign(component_count, 0);
-  std::vector<std::uint32_t> open_targets(allowed);
+  field.cost_ = PagedArray<double, RiskField::kPage>(component_count, kUnreached);
+  field.parent_ = PagedArray<std::uint32_t, RiskField::kPage>(component_count, 0);
+  field.anchor_ = PagedArray<std::uint32_t, RiskField::kPage>(component_count, 0);
+  // A voxel's allowed moves are worked out when it is first expanded (kMovesUnknown until
+  // then), not for the whole grid up front.
+  std::vector<std::uint32_t> open_targets(voxel_count, kMovesUnknown);
   bool start_open = true;
-  plan_detail::TetherLabels labels(map, reel, config,
-                                   plan_detail::TetherLabels::kFactsPerVoxelGuess * voxel_count);
+  plan_detail::TetherLabels labels(map, reel, config, plan_detail::TetherLabels::kInitialFacts);
 
   // Pops in (cost, component) order, as std::priority_queue over the pair did: ties between
   // equal costs go to the smaller component, so the field does not depend on the heap.
@@ -107,17 +109,16 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
       locale[start_index] + costs.traverse_cost(labels.tether_at(0, start_index));
   if (!(start_cost <= max_cost)) throw InfeasibleError("the start itself is too risky");
   const std::size_t start_slot = slot_of(start_index, kStartSlot, flat_step);
-  field.cost_[start_slot] = start_cost;
-  field.parent_[start_slot] = static_cast<std::uint32_t>(start_slot);
+  field.cost_.at(start_slot) = start_cost;
+  field.parent_.at(start_slot) = static_cast<std::uint32_t>(start_slot);
   open.push(start_cost, start_component);
 
-  // With a settle hook: which voxels were settled, and the cost at which it asked to stop.
+  // Which voxels were settled; with a settle hook, the cost at which it asked to stop.
   const bool watch_settled = static_cast<bool>(config.on_settled);
-  std::vector<std::uint8_t> settled(watch_settled ? voxel_count : 0, 0);
+  std::vector<std::uint8_t> settled(voxel_count, 0);
   bool stopping = false;
   double stop_cost = kUnreached;
 
-  double* const slot_cost = field.cost_.data();
   while (!open.empty()) {
     const plan_detail::RadixHeap::Entry top = open.pop();
     const double cost = top.cost;
@@ -137,9 +138,10 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
       if ((targets & bit) == 0) continue;  // expanded already: a stale entry
       targets &= ~bit;
     }
-    if (watch_settled && settled[voxel] == 0) {
+    if (settled[voxel] == 0) {
       settled[voxel] = 1;
-      if (!stopping && !config.on_settled(voxel, cost)) {
+      ++field.reached_;
+      if (watch_settled && !stopping && !config.on_settled(voxel, cost)) {
         stopping = true;
         stop_cost = cost;
       }
@@ -148,11 +150,17 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
     const std::uint32_t node = top.payload;  // field.anchor_[slot], without the memory access
     const std::array<double, kMoveCount>& action_after = action[incoming];
     const std::size_t first_target = voxel * kComponents;
-    for (std::uint32_t moves = open_targets[voxel]; moves != 0; moves &= moves - 1) {
+    std::uint32_t& voxel_targets = open_targets[voxel];
+    if (voxel_targets == kMovesUnknown) {
+      voxel_targets = plan_detail::allowed_moves_of(free, voxel);
+    }
+    // The voxel's 27 slots lie in one page: one lookup for all its targets.
+    double* const target_costs = field.cost_.run(first_target);
+    for (std::uint32_t moves = voxel_targets; moves != 0; moves &= moves - 1) {
       const auto move = static_cast<std::size_t>(std::countr_zero(moves));
       const auto next =
           static_cast<std::size_t>(static_cast<std::ptrdiff_t>(voxel) + flat_step[move]);
-      double& target_cost = slot_cost[first_target + move];
+      double& target_cost = target_costs[move];
       // Traverse terms are >= 0: skip the label work when even without them it is no better.
       const double bound = cost + action_after[move] + locale[next];
       if (!(bound < target_cost) || bound > max_cost) continue;
@@ -162,8 +170,8 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
       const double total = bound + step.traverse;
       if (total < target_cost && total <= max_cost) {
         target_cost = total;
-        field.parent_[first_target + move] = static_cast<std::uint32_t>(slot);
-        field.anchor_[first_target + move] = step.node;
+        field.parent_.at(first_target + move) = static_cast<std::uint32_t>(slot);
+        field.anchor_.at(first_target + move) = step.node;
         open.push(total, static_cast<std::uint32_t>(next * kComponents + move), step.node);
       }
     }
@@ -173,8 +181,9 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
     // The components not expanded may hold tentative costs: forget them, so the field
     // reports the voxels not settled as unreachable rather than with a wrong risk.
     for (std::size_t from = 0; from < voxel_count; ++from) {
+      if (open_targets[from] == kMovesUnknown) continue;  // never expanded: wrote nothing
       for (std::uint32_t moves = open_targets[from]; moves != 0; moves &= moves - 1) {
-        slot_cost[from * kComponents + static_cast<std::size_t>(std::countr_zero(moves))] =
+        field.cost_.at(from * kComponents + static_cast<std::size_t>(std::countr_zero(moves))) =
             kUnreached;
       }
     }
@@ -203,14 +212,15 @@ std::optional<std::size_t> component_slot(const GridGeometry& geometry, const In
 
 // The slot of the voxel's least-cost component (the first of equal ones by incoming move),
 // or nothing when none is reached.
-std::optional<std::size_t> best_slot(const GridGeometry& geometry, const std::vector<double>& cost,
+template <typename Costs>
+std::optional<std::size_t> best_slot(const GridGeometry& geometry, const Costs& cost,
                                      const Index3& voxel) {
   std::optional<std::size_t> best;
   for (int incoming = 0; incoming < kComponents; ++incoming) {
     const std::optional<std::size_t> slot = component_slot(geometry, voxel, incoming);
-    if (slot && (!best || cost[*slot] < cost[*best])) best = slot;
+    if (slot && (!best || cost.get(*slot) < cost.get(*best))) best = slot;
   }
-  if (!best || cost[*best] == kUnreached) return std::nullopt;
+  if (!best || cost.get(*best) == kUnreached) return std::nullopt;
   return best;
 }
 
@@ -220,15 +230,7 @@ std::optional<double> RiskField::risk_at(const Index3& voxel) const {
   if (!geometry_.contains(voxel)) return std::nullopt;
   const std::optional<std::size_t> best = best_slot(geometry_, cost_, voxel);
   if (!best) return std::nullopt;
-  return -std::expm1(-cost_[*best]);
-}
-
-std::size_t RiskField::reached_voxel_count() const {
-  std::size_t reached = 0;
-  for (std::size_t index = 0; index < geometry_.voxel_count(); ++index) {
-    if (best_slot(geometry_, cost_, geometry_.voxel_of_index(index))) ++reached;
-  }
-  return reached;
+  return -std::expm1(-cost_.get(*best));
 }
 
 std::vector<FieldState> RiskField::path_to(const Index3& voxel) const {
@@ -243,14 +245,14 @@ std::vector<FieldState> RiskField::path_to(const Index3& voxel) const {
     state.voxel = geometry_.voxel_of_index(voxel_of_slot(slot, steps));
     state.position = geometry_.center(state.voxel);
     state.incoming_move = static_cast<int>(slot % kComponents);
-    state.risk = -std::expm1(-cost_[slot]);
-    const AnchorNode& anchor = anchors_[anchor_[slot]];
+    state.risk = -std::expm1(-cost_.get(slot));
+    const AnchorNode& anchor = anchors_[anchor_.get(slot)];
     const TetherCoordinates free = to_tether(state.position - anchor.point);
     state.tether = {anchor.static_length + free.length, anchor.contacts, free.elevation};
     state.anchor = anchor.point;
     states.push_back(state);
-    if (parent_[slot] == slot) break;
-    slot = parent_[slot];
+    if (parent_.get(slot) == slot) break;
+    slot = parent_.get(slot);
   }
   return {states.rbegin(), states.rend()};
 }

@@ -23,8 +23,11 @@ class TetherLabels {
   TetherLabels(const VoxelMap& map, const Vec3& reel, const RiskSearchConfig& config,
                std::size_t expected_facts = 0);
 
-  // A few records per voxel on the shipped scenarios (about 6 on indoor-mockup at 0.1 m).
-  static constexpr std::size_t kFactsPerVoxelGuess = 4;
+  // Room for this many records at the start; the table doubles as they come. A full field
+  // makes a few per voxel (about 6 on indoor-mockup at 0.1 m), a search that stops early a
+  // few hundred in all: sizing it for the whole grid up front (64 MB) was most of such a
+  // search's time.
+  static constexpr std::size_t kInitialFacts = std::size_t{1} << 15U;
 
   // The label after stepping from voxel `from` (label `node`) to its neighbour `to`, or
   // nothing when the tether rule forbids the step (a forbidden or excess contact, a double

@@ -21,6 +21,7 @@
 #include "tava/map/inflation.hpp"
 #include "tava/map/voxel_map.hpp"
 #include "tava/plan/moves.hpp"
+#include "tava/plan/paged_array.hpp"
 #include "tava/tether/contact_planner.hpp"
 
 namespace tava {
@@ -78,7 +79,7 @@ class RiskField {
   std::vector<FieldState> path_to(const Index3& voxel) const;
   const Index3& start() const { return start_; }
   std::size_t expanded_count() const { return expanded_; }
-  std::size_t reached_voxel_count() const;
+  std::size_t reached_voxel_count() const { return reached_; }
   std::size_t anchor_count() const { return anchors_.size(); }  // distinct contact stacks
 
   // The search's label tree: an anchor and the anchor below it (a persistent contact stack).
@@ -94,11 +95,15 @@ class RiskField {
   friend class RiskSearch;
   GridGeometry geometry_;
   Index3 start_ = Index3::Zero();
-  std::vector<double> cost_;           // per component: -log(1 - risk); +inf unreached
-  std::vector<std::uint32_t> parent_;  // per component: the parent component
-  std::vector<std::uint32_t> anchor_;  // per component: its AnchorNode
+  // Per component, in pages of 512 voxels' components (a voxel's never straddle two): an
+  // early-stopped search writes a few pages, not the whole grid's.
+  static constexpr std::size_t kPage = (kMoveCount + 1) * 512;
+  PagedArray<double, kPage> cost_;           // -log(1 - risk); +inf unreached
+  PagedArray<std::uint32_t, kPage> parent_;  // the parent component
+  PagedArray<std::uint32_t, kPage> anchor_;  // its AnchorNode
   std::vector<AnchorNode> anchors_;
   std::size_t expanded_ = 0;
+  std::size_t reached_ = 0;  // voxels settled (every reached voxel is, in the end)
 };
 
 // Computes the min-risk field from `start` over the voxels `free` leaves open (the map
