@@ -86,18 +86,26 @@ void BM_LocalizeStraight(benchmark::State& state) {
 }
 BENCHMARK(BM_LocalizeStraight);
 
-void BM_LocalizeCatenaryNumerical(benchmark::State& state) {
+// A slow reference on the same readings: `chord_of` maps a free segment's reading to its chord.
+template <typename ChordOf>
+void run_numerical(benchmark::State& state, ChordOf chord_of) {
   const ContactStack stack = two_contact_stack();
   const std::vector<TetherReading>& samples = readings();
   std::size_t index = 0;
   for (auto _ : state) {
     const TetherReading& reading = samples[index];
-    const TetherCoordinates chord = reference::catenary_chord_numerical(
-        {reading.arc_length - stack.static_length(), reading.elevation, reading.azimuth});
+    const TetherCoordinates chord =
+        chord_of({reading.arc_length - stack.static_length(), reading.elevation, reading.azimuth});
     benchmark::DoNotOptimize(Vec3(stack.active().point + to_cartesian(chord)));
     index = (index + 1) & (kReadingCount - 1);
   }
   state.SetItemsProcessed(state.iterations());
+}
+
+void BM_LocalizeCatenaryNumerical(benchmark::State& state) {
+  run_numerical(state, [](const TetherCoordinates& free) {
+    return reference::catenary_chord_numerical(free);
+  });
 }
 BENCHMARK(BM_LocalizeCatenaryNumerical)->Unit(benchmark::kMicrosecond);
 
@@ -107,18 +115,9 @@ void BM_LocalizeTwoEnded(benchmark::State& state) {
 BENCHMARK(BM_LocalizeTwoEnded);
 
 void BM_LocalizeTwoEndedNumerical(benchmark::State& state) {
-  const ContactStack stack = two_contact_stack();
-  const std::vector<TetherReading>& samples = readings();
-  std::size_t index = 0;
-  for (auto _ : state) {
-    const TetherReading& reading = samples[index];
-    const TetherCoordinates chord = reference::two_ended_chord_numerical(
-        {reading.arc_length - stack.static_length(), reading.elevation, reading.azimuth},
-        kCatenaryParameter);
-    benchmark::DoNotOptimize(Vec3(stack.active().point + to_cartesian(chord)));
-    index = (index + 1) & (kReadingCount - 1);
-  }
-  state.SetItemsProcessed(state.iterations());
+  run_numerical(state, [](const TetherCoordinates& free) {
+    return reference::two_ended_chord_numerical(free, kCatenaryParameter);
+  });
 }
 BENCHMARK(BM_LocalizeTwoEndedNumerical)->Unit(benchmark::kMicrosecond);
 

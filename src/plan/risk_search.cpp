@@ -5,7 +5,10 @@
 #include <bit>
 #include <cmath>
 #include <cstddef>
+#include <limits>
+#include <optional>
 #include <stdexcept>
+#include <vector>
 
 #include "allowed_moves.hpp"
 #include "radix_heap.hpp"
@@ -55,6 +58,37 @@ std::size_t voxel_of_slot(std::size_t slot, const std::array<std::ptrdiff_t, kMo
   return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(from) + steps[incoming]);
 }
 
+// Per voxel, a lower bound of the cost from it to `goal`: every move costs at least its
+// cheapest action cost, which grows with its length, so c * (straight distance) with c the
+// least action cost per metre over all moves never overestimates, and it is consistent (a
+// move costs at least the drop in the bound). c is shrunk by kBoundMargin so that rounding
+// cannot make the keys decrease along a path. Empty without a goal, or when some move costs
+// nothing (no bound but 0).
+std::vector<double> lower_bounds_to_goal(
+    const GridGeometry& geometry, const std::optional<Index3>& goal,
+    const std::array<std::array<double, kMoveCount>, kComponents>& action) {
+  constexpr double kBoundMargin = 1e-9;
+  if (!goal || !geometry.contains(*goal)) return {};
+  double per_metre = std::numeric_limits<double>::infinity();
+  for (int move = 0; move < kMoveCount; ++move) {
+    const double length =
+        move_offsets()[static_cast<std::size_t>(move)].cast<double>().norm() * geometry.resolution;
+    for (int previous = 0; previous < kComponents; ++previous) {
+      per_metre = std::min(
+          per_metre,
+          action[static_cast<std::size_t>(previous)][static_cast<std::size_t>(move)] / length);
+    }
+  }
+  per_metre *= 1.0 - kBoundMargin;
+  if (!(per_metre > 0.0) || !std::isfinite(per_metre)) return {};
+  const Vec3 target = geometry.center(*goal);
+  std::vector<double> bounds(geometry.voxel_count());
+  for (std::size_t index = 0; index < bounds.size(); ++index) {
+    bounds[index] = per_metre * (geometry.center(geometry.voxel_of_index(index)) - target).norm();
+  }
+  return bounds;
+}
+
 }  // namespace
 
 class RiskSearch {
@@ -83,6 +117,10 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
   // An allowed move never leaves the grid, so its flat index change finds the neighbour.
   const std::array<std::ptrdiff_t, kMoveCount> flat_step = flat_steps(geometry);
   const double max_cost = -std::log1p(-config.max_risk);
+  const std::vector<double> remaining = lower_bounds_to_goal(geometry, config.goal, action);
+  const auto key_of = [&remaining](double cost, std::size_t voxel) {
+    return remaining.empty() ? cost : cost + remaining[voxel];
+  };
 
   // Slots (see slot_of) put the components that one voxel's expansions relax side by side,
   // so each expansion reads one short run of memory instead of 26 voxels' components.
@@ -111,24 +149,26 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
   const std::size_t start_slot = slot_of(start_index, kStartSlot, flat_step);
   field.cost_.at(start_slot) = start_cost;
   field.parent_.at(start_slot) = static_cast<std::uint32_t>(start_slot);
-  open.push(start_cost, start_component);
+  open.push(key_of(start_cost, start_index), start_component);
 
   // Which voxels were settled; with a settle hook, the cost at which it asked to stop.
   const bool watch_settled = static_cast<bool>(config.on_settled);
   std::vector<std::uint8_t> settled(voxel_count, 0);
   bool stopping = false;
-  double stop_cost = kUnreached;
+  double stop_key = kUnreached;
 
   while (!open.empty()) {
     const plan_detail::RadixHeap::Entry top = open.pop();
-    const double cost = top.cost;
-    // Stopping: every component of cost <= stop_cost is expanded, so each settled voxel's
+    // Stopping: every component of key <= stop_key is expanded, so each settled voxel's
     // components of its minimum cost are all final and its best one is the full field's.
-    if (stopping && cost > stop_cost) break;
+    if (stopping && top.cost > stop_key) break;
     const std::uint32_t component = top.component;
     const std::size_t voxel = component / kComponents;
     const auto incoming = static_cast<std::size_t>(component % kComponents);
     const std::size_t slot = slot_of(voxel, incoming, flat_step);
+    // The key is the cost (plus, toward a goal, the voxel's bound, which is the same for all
+    // its entries): the first entry of a component popped holds its least cost.
+    const double cost = remaining.empty() ? top.cost : field.cost_.get(slot);
     if (incoming == kStartSlot) {
       if (!start_open) continue;
       start_open = false;
@@ -143,7 +183,7 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
       ++field.reached_;
       if (watch_settled && !stopping && !config.on_settled(voxel, cost)) {
         stopping = true;
-        stop_cost = cost;
+        stop_key = top.cost;
       }
     }
     ++field.expanded_;
@@ -172,7 +212,8 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
         target_cost = total;
         field.parent_.at(first_target + move) = static_cast<std::uint32_t>(slot);
         field.anchor_.at(first_target + move) = step.node;
-        open.push(total, static_cast<std::uint32_t>(next * kComponents + move), step.node);
+        open.push(key_of(total, next), static_cast<std::uint32_t>(next * kComponents + move),
+                  step.node);
       }
     }
   }

@@ -211,6 +211,59 @@ TEST(RiskSearch, StartInAnObstacleIsInfeasible) {
 
 // A search stopped by its settle hook keeps what it settled exactly as the full field has it
 // (risk and path, ties included) and reports every other voxel unreachable.
+// Toward one goal the search is A*. For locale and action elements the goal's risk, and that
+// of every voxel it settles, are the full field's (the bound is consistent). With the tether
+// label, which keeps the first label to reach a component, the order of expansion matters,
+// so the risks may differ in the last digits; the goal's stays within 1e-6.
+TEST(RiskSearch, TowardAGoalSettlesFewerVoxelsWithTheSameRisks) {
+  auto rng = make_rng(37);
+  std::size_t settled_fewer = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const bool traverse_aware = trial % 2 == 1;
+    TinyWorld world = random_world(Index3(9, 7, 3), 14, rng);
+    world.map.set(std::size_t{0}, kFreeSpace);
+    world.free.blocked[0] = 0;
+    const GridGeometry& geometry = world.map.geometry();
+    const std::size_t voxels = geometry.voxel_count();
+    const TestCosts costs(random_locale(voxels, rng), traverse_aware ? 0.01 : 0.0,
+                          traverse_aware ? 0.03 : 0.0);
+    const Vec3 start = geometry.center(Index3::Zero());
+    RiskSearchConfig config;
+    config.traverse_aware = traverse_aware;
+    const RiskField full = compute_risk_field(world.map, world.free, start, start, costs, config);
+    // The goal: a reachable voxel far from the start.
+    Index3 goal = Index3::Zero();
+    for (std::size_t index = voxels; index-- > 0;) {
+      if (full.risk_at(geometry.voxel_of_index(index))) {
+        goal = geometry.voxel_of_index(index);
+        break;
+      }
+    }
+    config.goal = goal;
+    const std::size_t goal_index = geometry.index(goal);
+    config.on_settled = [goal_index](std::size_t voxel, double) { return voxel != goal_index; };
+    const RiskField toward = compute_risk_field(world.map, world.free, start, start, costs, config);
+    SCOPED_TRACE(testing::Message() << "trial " << trial);
+    ASSERT_TRUE(toward.risk_at(goal).has_value());
+    const double tolerance = traverse_aware ? 1e-6 : 1e-12;
+    EXPECT_NEAR(*toward.risk_at(goal), *full.risk_at(goal), tolerance);
+    const std::vector<FieldState> path = toward.path_to(goal);
+    ASSERT_FALSE(path.empty());
+    EXPECT_NEAR(path.back().risk, *toward.risk_at(goal), 1e-15);
+    if (!traverse_aware) {
+      for (std::size_t index = 0; index < voxels; ++index) {
+        const Index3 voxel = geometry.voxel_of_index(index);
+        if (const std::optional<double> risk = toward.risk_at(voxel)) {
+          EXPECT_NEAR(*risk, *full.risk_at(voxel), 1e-12) << index;
+        }
+      }
+    }
+    EXPECT_LE(toward.reached_voxel_count(), full.reached_voxel_count());
+    if (toward.reached_voxel_count() < full.reached_voxel_count()) ++settled_fewer;
+  }
+  EXPECT_GE(settled_fewer, 16U);
+}
+
 TEST(RiskSearch, StoppedSearchReportsOnlySettledVoxels) {
   auto rng = make_rng(31);
   for (int trial = 0; trial < 8; ++trial) {

@@ -102,6 +102,10 @@ TaskPlan plan_task(const PlanningWorld& world, const RiskModel& model, const Vec
       };
     } else {
       search.on_settled = early_stop.hook();
+      // One destination (a manual viewpoint): A* toward it, stopped when it settles.
+      if (candidates.size() == 1 && !search.goal) {
+        search.goal = candidates.front().voxel;
+      }
     }
   }
   auto clock = std::chrono::steady_clock::now();

@@ -56,6 +56,12 @@ struct RiskSearchConfig {
   // the field reports only the voxels settled so far (the others unreachable). Empty: the
   // full field.
   std::function<bool(std::size_t voxel, double cost)> on_settled;
+  // A single destination: the search is then A*, ordered by cost plus a lower bound of the
+  // cost left (the cheapest action cost per metre, times the straight distance; consistent,
+  // so every voxel it settles still has its minimum cost), and voxels settle in that order.
+  // With on_settled stopping at the goal it settles far fewer voxels than the full field.
+  // Empty: plain Dijkstra.
+  std::optional<Index3> goal;
 };
 
 // A state on a path out of the field, with the tether it has there.
