@@ -52,7 +52,8 @@ def localization(tava, work, failures):
                                 f"{target[0]:.4f} {target[1]:.4f} {target[2]:.4f}\n",
                                 encoding="utf-8")
                 report = fly(tava, work, f"loc-{model}-{index}", scenario, path,
-                             "--localization", model, "--hold", "5", "--seed", str(index))
+                             "--localization", model, "--hold", "15", "--settle", "10",
+                             "--seed", str(index))
                 if not report["completed"] or report["hold"] is None:
                     failures.append(f"target {index} ({model}): {report['reason']}")
                     continue
@@ -104,9 +105,10 @@ def render(localization_rows, primitive_results, contact_results, failures):
              "here; the published figure stands beside it.", ""]
 
     lines += ["### Localization: 24 targets on the -45° half-plane (cited-methods §1.5)", "",
-              "Each target is flown to from the hover point and held for 5 s; the error is the "
-              "distance from the mean true position over the hold to the target (the paper: "
-              "mean of 5 s of motion capture after settling).", "",
+              "Each target is flown to from the hover point and held for 15 s; the error is the "
+              "distance from the mean true position over the last 5 s to the target (the paper: "
+              "mean of 5 s of motion capture after the UAV settles; the first 10 s of the hold "
+              "are the settling).", "",
               "| model | targets reached | mean error (m), sim | published | max (m) | mean height "
               "below target (m) | error vs tether length (slope, m/m) |",
               "|---|---|---|---|---|---|---|"]
@@ -120,11 +122,12 @@ def render(localization_rows, primitive_results, contact_results, failures):
     two_ended = mean(localization_rows[2][1])
     lines += ["", f"Improvement of the half-catenary (`catenary`): "
               f"{100 * (straight - catenary) / straight:.1f} % (published 31.12 %). The "
-              "horizontal tension of the simulated tether is the one constant fitted: to the "
-              "published straight-model error; the catenary figure is then a prediction. "
-              f"The two-ended catenary (`two-ended`, the default since issue 5), with its "
-              f"tension from the free-body diagram: {100 * (straight - two_ended) / straight:.1f} "
-              "% better than straight. Its remaining error is mostly the hover wander.", ""]
+              "horizontal tension of the simulated tether (0.19 N) is the one constant fitted to "
+              "the published straight-model error (in stop 6, from 5 s holds that had not "
+              "settled); the catenary figures are predictions. The two-ended catenary "
+              "(`two-ended`, the default since stop 8), with its tension from the free-body "
+              f"diagram: {100 * (straight - two_ended) / straight:.1f} % better than straight; "
+              "what is left is the hover wander's mean over 5 s and the settling.", ""]
     if failures:
         lines += ["Targets not reached:", ""] + [f"- {failure}" for failure in failures] + [""]
 

@@ -33,6 +33,7 @@ struct FlyOptions {
   std::string task;
   std::uint64_t seed = 1;
   double hold = 0.0;
+  double settle = 0.0;   // seconds of the hold left out of its statistics (the UAV settling)
   FlightOptions flight;  // localization, hover wander, tensions, plausibility margin
   double smoothness_step = 0.5;
   bool contact_slip = true;
@@ -106,9 +107,11 @@ int run_fly(const FlyOptions& options) {
       }
       if (status.finished) {
         if (record.path_end_time < 0.0) record.path_end_time = telemetry.time;
-        record.hold_truth_sum += truth;
-        record.hold_estimate_sum += status.estimate;
-        ++record.hold_samples;
+        if (telemetry.time - record.path_end_time >= options.settle) {
+          record.hold_truth_sum += truth;
+          record.hold_estimate_sum += status.estimate;
+          ++record.hold_samples;
+        }
       }
       if (status.used_position_in_cone) ++record.cone_ticks;
       record.max_follower_contacts = std::max(record.max_follower_contacts, status.contact_count);
@@ -125,6 +128,7 @@ int run_fly(const FlyOptions& options) {
     const Vec3 mean_truth = record.hold_truth_sum / samples;
     const Vec3 mean_estimate = record.hold_estimate_sum / samples;
     hold = {{"duration_s", samples * sim.telemetry_period()},
+            {"settle_s", options.settle},
             {"mean_position", json_of(mean_truth)},
             {"position_error_m", (mean_truth - path.waypoints.back()).norm()},
             {"mean_estimate", json_of(mean_estimate)},
@@ -198,6 +202,10 @@ void add_fly(CLI::App& app, CommandList& commands) {
   command->add_option("--task", options->task, "task the camera looks at (default: the first)");
   command->add_option("--seed", options->seed, "simulator seed");
   command->add_option("--hold", options->hold, "seconds to hold at the last waypoint")
+      ->check(CLI::Range(0.0, 3600.0));
+  command
+      ->add_option("--settle", options->settle,
+                   "seconds at the start of the hold its statistics leave out (the UAV settling)")
       ->check(CLI::Range(0.0, 3600.0));
   command->add_flag("!--no-slip", options->contact_slip, "contacts do not slip along edges");
   command->add_flag("!--no-contact-feedback", options->contact_feedback,

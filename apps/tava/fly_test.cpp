@@ -1,6 +1,7 @@
 // `tava fly` and `tava plan`: their reports on small cases, and their errors.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -14,6 +15,32 @@ using tava::cli_test::read_file;
 
 const std::string kSource = TAVA_SOURCE_DIR;
 const std::string kLab = kSource + "/scenarios/motion-lab.yaml";
+
+// A tether twice as taut as the prior: the free-body estimate finds it, and the two-ended
+// model then localizes within centimetres, where the half-catenary is off by decimetres.
+TEST_F(CliTest, FlyEstimatesTheTensionAndLocalizesWithIt) {
+  const std::string path = (work_ / "far.txt").string();
+  {
+    std::ofstream out(path);
+    out << "0 0 2.15\n2.12 -2.12 1.65\n";
+  }
+  const auto hold_of = [&](const std::string& model) {
+    const CommandResult result =
+        tava("fly --scenario " + kLab + " --path " + path + " --localization " + model +
+             " --sim-tension 0.4 --hold 12 --settle 8 --seed 2");
+    EXPECT_EQ(result.exit_code, 0) << result.err;
+    return nlohmann::json::parse(result.out);
+  };
+  const nlohmann::json two_ended = hold_of("two-ended");
+  EXPECT_NEAR(two_ended["tension_n"]["estimated"].get<double>(), 0.4, 0.02);
+  EXPECT_DOUBLE_EQ(two_ended["tension_n"]["simulated"].get<double>(), 0.4);
+  ASSERT_TRUE(two_ended["hold"].is_object());
+  EXPECT_DOUBLE_EQ(two_ended["hold"]["settle_s"].get<double>(), 8.0);
+  EXPECT_NEAR(two_ended["hold"]["duration_s"].get<double>(), 4.0, 0.1);
+  EXPECT_LT(two_ended["hold"]["localization_error_m"].get<double>(), 0.03);
+  const nlohmann::json half = hold_of("catenary");
+  EXPECT_GT(half["hold"]["localization_error_m"].get<double>(), 0.1);
+}
 
 TEST_F(CliTest, FlyReportsTheFlightAgainstGroundTruth) {
   const std::string trace = (work_ / "trace.csv").string();
