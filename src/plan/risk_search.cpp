@@ -137,7 +137,12 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
   // then), not for the whole grid up front.
   std::vector<std::uint32_t> open_targets(voxel_count, kMovesUnknown);
   bool start_open = true;
-  plan_detail::TetherLabels labels(map, reel, config, plan_detail::TetherLabels::kInitialFacts);
+  // A search that may stop early starts its label table small; the full field makes a few
+  // records per voxel, so it starts at that size and does not regrow it.
+  plan_detail::TetherLabels labels(map, reel, config,
+                                   config.on_settled
+                                       ? plan_detail::TetherLabels::kInitialFacts
+                                       : plan_detail::TetherLabels::kFactsPerVoxel * voxel_count);
 
   // Pops in (cost, component) order, as std::priority_queue over the pair did: ties between
   // equal costs go to the smaller component, so the field does not depend on the heap.

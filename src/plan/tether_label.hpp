@@ -23,10 +23,10 @@ class TetherLabels {
   TetherLabels(const VoxelMap& map, const Vec3& reel, const RiskSearchConfig& config,
                std::size_t expected_facts = 0);
 
-  // Room for this many records at the start; the table doubles as they come. A full field
-  // makes a few per voxel (about 6 on indoor-mockup at 0.1 m), a search that stops early a
-  // few hundred in all: sizing it for the whole grid up front (64 MB) was most of such a
-  // search's time.
+  // The table doubles as records come. A full field makes a few per voxel (about 6 on
+  // indoor-mockup at 0.1 m); a search that stops early a few hundred in all, for which sizing
+  // the table for the whole grid up front (64 MB) was most of its time.
+  static constexpr std::size_t kFactsPerVoxel = 4;
   static constexpr std::size_t kInitialFacts = std::size_t{1} << 15U;
 
   // The label after stepping from voxel `from` (label `node`) to its neighbour `to`, or
