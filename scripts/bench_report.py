@@ -208,7 +208,9 @@ def main() -> None:
             fast_figure = fast_seconds
             fast_text = format_seconds(fast_seconds)
         met = "" if predicate is None else ("yes" if predicate(ratio, fast_figure) else "**no**")
-        lines.append(f"| {label} | {case} | {fast_text} | {reference_text} | {ratio:.1f}× | "
+        # A kernel slower than its peer (the min-risk field beside plain Dijkstra) as 1/N.
+        ratio_text = f"{ratio:.1f}×" if ratio >= 0.95 else f"1/{1.0 / ratio:.0f}×"
+        lines.append(f"| {label} | {case} | {fast_text} | {reference_text} | {ratio_text} | "
                      f"{target} | {met} |")
 
     lines += ["", "## All benchmark runs", "", "| benchmark | time per iteration | items/s |",
