@@ -373,3 +373,36 @@ TEST(ParseScenario, ViewpointStudyPathsAreResolvedAgainstTheScenarioFolder) {
 
 }  // namespace
 }  // namespace tava
+
+namespace tava {
+namespace {
+
+using testing_support::kValidScenario;
+using testing_support::rejects;
+using testing_support::with_line;
+
+TEST(ParseScenario, TheAirframeDefaultsWithinTheTolerance) {
+  const Scenario scenario = parse_scenario(kValidScenario, "scenarios/test.yaml");
+  EXPECT_DOUBLE_EQ(scenario.uav.body_radius, 0.2);  // radius 0.25 there
+  EXPECT_DOUBLE_EQ(scenario.uav.tether_margin, UavSpec{}.tether_margin);
+  const Scenario small = parse_scenario(with_line(19, "  radius: 0.1"), "scenarios/test.yaml");
+  EXPECT_DOUBLE_EQ(small.uav.body_radius, 0.1);  // never larger than the tolerance
+  const Scenario given =
+      parse_scenario(with_line(19, "  radius: 0.4\n  body_radius: 0.15\n  tether_margin: 0"),
+                     "scenarios/test.yaml");
+  EXPECT_DOUBLE_EQ(given.uav.radius, 0.4);
+  EXPECT_DOUBLE_EQ(given.uav.body_radius, 0.15);
+  EXPECT_DOUBLE_EQ(given.uav.tether_margin, 0.0);
+}
+
+TEST(ParseScenarioErrors, AirframeAndTetherMargin) {
+  EXPECT_TRUE(rejects(with_line(19, "  radius: 0.25\n  body_radius: 0.3"), 20,
+                      {"key 'uav.body_radius'", "must not exceed radius"}));
+  EXPECT_TRUE(rejects(with_line(19, "  radius: 0.25\n  body_radius: 0"), 20,
+                      {"key 'uav.body_radius'", "positive"}));
+  EXPECT_TRUE(rejects(with_line(19, "  radius: 0.25\n  tether_margin: -0.1"), 20,
+                      {"key 'uav.tether_margin'"}));
+}
+
+}  // namespace
+}  // namespace tava
