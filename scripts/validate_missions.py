@@ -5,15 +5,13 @@ the file when they are absent; nothing outside them is touched).
 
 Usage: validate_missions.py --tava build/tava [--out docs/validation.md] [--work out/validation]
 """
-import argparse
 import json
-import pathlib
 import subprocess
 import sys
 
-from validate_planning import paragraph, source_state, write_section
+from validation_common import ROOT, paragraph, source_state, write_section
+from validation_common import arguments as validation_arguments
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
 BEGIN = "<!-- mission-validation:begin -->"
 END = "<!-- mission-validation:end -->"
 
@@ -75,12 +73,7 @@ SEEDS = range(1, 7)
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--tava", required=True, type=pathlib.Path)
-    parser.add_argument("--out", type=pathlib.Path, default=ROOT / "docs" / "validation.md")
-    parser.add_argument("--work", type=pathlib.Path, default=ROOT / "out" / "validation")
-    arguments = parser.parse_args()
-    arguments.work.mkdir(parents=True, exist_ok=True)
+    arguments = validation_arguments(__doc__.split("\n\n")[0])
     lines = [BEGIN, "", "## The assist mission: acceptance runs (issue 5)", "",
              paragraph(f"Measured on {source_state()} by `make validate` "
                        "(`scripts/validate_missions.py`; do not edit between the markers), "

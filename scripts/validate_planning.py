@@ -11,15 +11,14 @@ same viewpoint, and values all three by the same formula (docs/formats.md, "tava
 
 Usage: validate_planning.py --tava build/tava [--out docs/validation.md] [--work out/validation]
 """
-import argparse
 import datetime
 import json
-import pathlib
 import subprocess
 import sys
-import textwrap
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+from validation_common import ROOT, paragraph, source_state, write_section
+from validation_common import arguments as validation_arguments
+
 BEGIN = "<!-- planning-validation:begin -->"
 END = "<!-- planning-validation:end -->"
 SCENARIOS = ("indoor-mockup", "disaster-city-prop133", "staircase")
@@ -97,20 +96,6 @@ def riskier(formal, baseline):
     return "no (same risk)"
 
 
-def source_state():
-    def git(*arguments):
-        done = subprocess.run(["git", *arguments], cwd=ROOT, capture_output=True, text=True,
-                              check=False)
-        return done.stdout.strip() if done.returncode == 0 else ""
-    commit = git("rev-parse", "--short", "HEAD") or "unknown commit"
-    dirty = git("status", "--porcelain", "--untracked-files=no")
-    return commit + (" with uncommitted changes" if dirty else "")
-
-
-def paragraph(text):
-    return textwrap.fill(text, width=100, break_long_words=False, break_on_hyphens=False)
-
-
 def rows(results):
     """The table's lines and (riskier, compared): how often the additive baseline's path was
     riskier than the formal planner's."""
@@ -178,27 +163,8 @@ def table(chosen, best_reward):
     return "\n".join(lines) + "\n"
 
 
-def write_section(out, section, begin=BEGIN, end_marker=END):
-    """Replaces the text from `begin` to `end_marker` in `out` with `section` (which carries
-    the markers), or appends `section` when the markers are absent."""
-    text = out.read_text(encoding="utf-8") if out.exists() else ""
-    if begin in text and end_marker in text:
-        end = text.index(end_marker) + len(end_marker)
-        if text[end:end + 1] == "\n":
-            end += 1
-        text = text[:text.index(begin)] + section + text[end:]
-    else:
-        text = text + ("" if text.endswith("\n") or not text else "\n") + "\n" + section
-    out.write_text(text, encoding="utf-8")
-
-
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--tava", required=True, type=pathlib.Path)
-    parser.add_argument("--out", type=pathlib.Path, default=ROOT / "docs" / "validation.md")
-    parser.add_argument("--work", type=pathlib.Path, default=ROOT / "out" / "validation")
-    arguments = parser.parse_args()
-    arguments.work.mkdir(parents=True, exist_ok=True)
+    arguments = validation_arguments(__doc__.split("\n\n")[0])
     chosen, best_reward = [], []
     for name in SCENARIOS:
         scenario = ROOT / "scenarios" / f"{name}.yaml"
@@ -210,7 +176,7 @@ def main():
                 result = plan(arguments.tava, arguments.work, scenario, task, viewpoint)
                 best_reward = None if result is None else best_reward + [(name, task, result)]
     section = table(chosen, best_reward)
-    write_section(arguments.out, section)
+    write_section(arguments.out, section, BEGIN, END)
     print(section)
     print(f"wrote {arguments.out}", file=sys.stderr)
 

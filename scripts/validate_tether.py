@@ -11,15 +11,15 @@ their tables into docs/validation.md (between the tether-validation markers).
 
 Usage: validate_tether.py --tava build/tava [--out docs/validation.md] [--work out/validation]
 """
-import argparse
 import json
 import math
-import pathlib
 import statistics
 import subprocess
 import sys
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+from validation_common import ROOT, write_section
+from validation_common import arguments as validation_arguments
+
 BEGIN = "<!-- tether-validation:begin -->"
 END = "<!-- tether-validation:end -->"
 REEL = (0.0, 0.0, 1.15)  # scenarios/motion-lab.yaml
@@ -174,24 +174,13 @@ def render(localization_rows, primitive_results, contact_results, failures):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--tava", required=True)
-    parser.add_argument("--out", default=str(ROOT / "docs" / "validation.md"))
-    parser.add_argument("--work", default=str(ROOT / "out" / "validation"))
-    args = parser.parse_args()
-    work = pathlib.Path(args.work)
-    work.mkdir(parents=True, exist_ok=True)
+    args = validation_arguments(__doc__)
+    work = args.work
     failures = []
     section = render(localization(args.tava, work, failures), primitives(args.tava, work),
                      contacts(args.tava, work), failures)
-    out = pathlib.Path(args.out)
-    text = out.read_text(encoding="utf-8") if out.exists() else ""
-    if BEGIN in text and END in text:
-        text = text[:text.index(BEGIN)] + section + text[text.index(END) + len(END) + 1:]
-    else:
-        text = text.rstrip("\n") + "\n\n" + section
-    out.write_text(text, encoding="utf-8")
-    print(f"wrote {out}")
+    write_section(args.out, section, BEGIN, END)
+    print(f"wrote {args.out}")
 
 
 if __name__ == "__main__":

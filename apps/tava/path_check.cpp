@@ -117,4 +117,14 @@ CheckedPath load_checked_path(const LoadedMap& loaded, const std::string& path_f
           milliseconds_since(start)};
 }
 
+void add_waypoint_path_options(CLI::App& command, WaypointPathOptions& options) {
+  command.add_option("--scenario", options.scenario, "scenario file (YAML)")->required();
+  command.add_option("--path", options.path, "waypoint file, one 'x y z' per line")->required();
+  command.add_option("--out", options.out, "JSON result file (default: stdout)");
+  command
+      .add_option("--max-contacts", options.max_contacts,
+                  "a path that needs more contacts at once is infeasible")
+      ->check(CLI::NonNegativeNumber);
+}
+
 }  // namespace tava::cli

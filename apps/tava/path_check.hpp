@@ -8,8 +8,19 @@
 #include "cli_common.hpp"
 #include "tava/io/path_file.hpp"
 #include "tava/map/inflation.hpp"
+#include "tava/tether/contact_planner.hpp"
 
 namespace tava::cli {
+
+// The options of a command that reads a waypoint path against a scenario.
+struct WaypointPathOptions {
+  std::string scenario;
+  std::string path;
+  std::string out;
+  int max_contacts = ContactPlannerConfig{}.max_contacts;  // at once, or infeasible
+};
+// --scenario, --path (both required), --out, --max-contacts.
+void add_waypoint_path_options(CLI::App& command, WaypointPathOptions& options);
 
 // A path that lies inside the map and keeps the UAV clear of every obstacle.
 struct CheckedPath {

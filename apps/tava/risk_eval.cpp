@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli_common.hpp"
+#include "contact_events.hpp"
 #include "path_check.hpp"
 #include "plan_pipeline.hpp"
 #include "tava/core/error.hpp"
@@ -23,16 +24,7 @@ void add_risk_eval(CLI::App& risk_command, CommandList& commands);
 
 namespace {
 
-struct RiskEvalOptions {
-  std::string scenario;
-  std::string path;
-  std::string out;
-  int max_contacts = ContactPlannerConfig{}.max_contacts;
-};
-
-const char* kind_name(ContactEvent::Kind kind) {
-  return kind == ContactEvent::Kind::kPush ? "push" : "pop";
-}
+using RiskEvalOptions = WaypointPathOptions;
 
 nlohmann::json states_json(const std::vector<std::string>& names, const PathFile& path,
                            const std::vector<RiskState>& states, const PathRisk& risk) {
@@ -62,16 +54,8 @@ nlohmann::json states_json(const std::vector<std::string>& names, const PathFile
 
 nlohmann::json contacts_json(const LoadedMap& loaded, const PathFile& path,
                              const ContactPlan& plan) {
-  nlohmann::json events = nlohmann::json::array();
-  for (const ContactEvent& event : plan.events) {
-    events.push_back({{"kind", kind_name(event.kind)},
-                      {"waypoint", event.waypoint},
-                      {"line", path.lines[event.waypoint]},
-                      {"point", json_of(event.point)},
-                      {"object", loaded.map.object(event.object).name},
-                      {"depth", event.depth}});
-  }
-  return {{"max_contacts", plan.max_contact_count}, {"events", events}};
+  return {{"max_contacts", plan.max_contact_count},
+          {"events", contact_events_json(loaded.map, path.lines, plan)}};
 }
 
 int run_risk_eval(const RiskEvalOptions& options) {
@@ -141,13 +125,7 @@ void add_risk_eval(CLI::App& risk_command, CommandList& commands) {
   auto options = std::make_shared<RiskEvalOptions>();
   CLI::App* command = risk_command.add_subcommand(
       "eval", "the formal risk of a waypoint path, per state and per element");
-  command->add_option("--scenario", options->scenario, "scenario file (YAML)")->required();
-  command->add_option("--path", options->path, "waypoint file, one 'x y z' per line")->required();
-  command->add_option("--out", options->out, "JSON result file (default: stdout)");
-  command
-      ->add_option("--max-contacts", options->max_contacts,
-                   "a path that needs more contacts at once is infeasible")
-      ->check(CLI::NonNegativeNumber);
+  add_waypoint_path_options(*command, *options);
   commands.push_back({command, [options] { return run_risk_eval(*options); }});
 }
 

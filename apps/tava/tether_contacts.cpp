@@ -4,10 +4,12 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
 #include "cli_common.hpp"
+#include "contact_events.hpp"
 #include "path_check.hpp"
 #include "tava/core/error.hpp"
 #include "tava/tether/contact_planner.hpp"
@@ -15,16 +17,7 @@
 namespace tava::cli {
 namespace {
 
-struct TetherContactsOptions {
-  std::string scenario;
-  std::string path;
-  std::string out;
-  int max_contacts = ContactPlannerConfig{}.max_contacts;
-};
-
-const char* kind_name(ContactEvent::Kind kind) {
-  return kind == ContactEvent::Kind::kPush ? "push" : "pop";
-}
+using TetherContactsOptions = WaypointPathOptions;
 
 // The planner's messages start "waypoint N:"; the file line of waypoint N is added to them.
 [[noreturn]] void rethrow_with_line(const InfeasibleError& error, const CheckedPath& path) {
@@ -79,17 +72,10 @@ int run_tether_contacts(const TetherContactsOptions& options) {
                          {"effective_length", planned.effective_length},
                          {"total_length", total}});
   }
-  nlohmann::json events = nlohmann::json::array();
-  std::size_t pushes = 0;
-  for (const ContactEvent& event : plan.events) {
-    pushes += event.kind == ContactEvent::Kind::kPush ? 1 : 0;
-    events.push_back({{"kind", kind_name(event.kind)},
-                      {"waypoint", event.waypoint},
-                      {"line", path.lines[event.waypoint]},
-                      {"point", json_of(event.point)},
-                      {"object", name_of(event.object)},
-                      {"depth", event.depth}});
-  }
+  const nlohmann::json events = contact_events_json(loaded.map, path.lines, plan);
+  const auto pushes = static_cast<std::size_t>(std::count_if(
+      plan.events.begin(), plan.events.end(),
+      [](const ContactEvent& event) { return event.kind == ContactEvent::Kind::kPush; }));
   const nlohmann::json result = {
       {"scenario", loaded.scenario.name},
       {"path_file", path.source},
@@ -116,7 +102,7 @@ int run_tether_contacts(const TetherContactsOptions& options) {
   for (const ContactEvent& event : plan.events) {
     spdlog::info(
         "  waypoint {} (line {}): {} a contact on '{}' at ({:.3f}, {:.3f}, {:.3f}), {} now",
-        event.waypoint, path.lines[event.waypoint], kind_name(event.kind), name_of(event.object),
+        event.waypoint, path.lines[event.waypoint], to_string(event.kind), name_of(event.object),
         event.point.x(), event.point.y(), event.point.z(), event.depth);
   }
   spdlog::info("longest tether {:.2f} m of {:.2f} m at waypoint {}; planned in {:.2f} ms", longest,
@@ -130,13 +116,7 @@ void add_tether_contacts(CLI::App& tether_command, CommandList& commands) {
   auto options = std::make_shared<TetherContactsOptions>();
   CLI::App* command = tether_command.add_subcommand(
       "contacts", "plan where the tether wraps obstacles along a waypoint path");
-  command->add_option("--scenario", options->scenario, "scenario file (YAML)")->required();
-  command->add_option("--path", options->path, "waypoint file, one 'x y z' per line")->required();
-  command->add_option("--out", options->out, "JSON result file (default: stdout)");
-  command
-      ->add_option("--max-contacts", options->max_contacts,
-                   "a path that needs more contacts at once is infeasible")
-      ->check(CLI::NonNegativeNumber);
+  add_waypoint_path_options(*command, *options);
   commands.push_back({command, [options] { return run_tether_contacts(*options); }});
 }
 
