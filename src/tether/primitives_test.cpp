@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -26,9 +27,59 @@ PositionControlConfig proportional_only(double length, double elevation, double 
 TEST(PositionPrimitive, ProportionalSignsAndValues) {
   PositionPrimitive primitive(PositionControlConfig{}, RateLimits{});
   const TetherRateCommand rates = primitive.update({2.2, 0.5, 0.3}, {2.0, 0.7, 0.1}, 0.05);
-  EXPECT_NEAR(rates.length_rate, 1.0 * 0.2, 1e-12);       // pay out: too short
+  EXPECT_NEAR(rates.length_rate, 0.25 * 0.2, 1e-12);      // pay out: too short
   EXPECT_NEAR(rates.elevation_rate, 0.25 * -0.2, 1e-12);  // descend: too high
   EXPECT_NEAR(rates.azimuth_rate, 0.2 * 0.2, 1e-12);      // counter-clockwise
+}
+
+// Flies a step with the primitive on an ideal vehicle (the rates integrate exactly) and
+// returns the largest distance of the trajectory from the straight segment, over the step.
+double largest_deviation_of_step(const PositionControlConfig& config, const Vec3& from,
+                                 const Vec3& to) {
+  PositionPrimitive primitive(config, RateLimits{});
+  const TetherCoordinates desired = to_tether(to);
+  TetherCoordinates state = to_tether(from);
+  const Vec3 along = (to - from).normalized();
+  double largest = 0.0;
+  constexpr double kDt = 0.05;
+  for (int tick = 0; tick < 2000; ++tick) {
+    const TetherRateCommand rates = primitive.update(desired, state, kDt);
+    state.length += rates.length_rate * kDt;
+    state.elevation += rates.elevation_rate * kDt;
+    state.azimuth += rates.azimuth_rate * kDt;
+    const Vec3 offset = to_cartesian(state) - from;
+    largest = std::max(largest, (offset - offset.dot(along) * along).norm());
+  }
+  EXPECT_LT((to_cartesian(state) - to).norm(), 1e-3);  // it arrived
+  return largest / (to - from).norm();
+}
+
+// The mission's grazes came from a reel loop four times faster than the angle loops: the UAV
+// was reeled toward its anchor, a contact on the obstacle, before it swung round. With the
+// loops' time constants matched, a waypoint step flies close to its straight segment.
+TEST(PositionPrimitive, DefaultGainsFlyAStepNearlyStraight) {
+  Rng random = make_rng(5);
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  double largest_default = 0.0;
+  double largest_fast_reel = 0.0;
+  for (int trial = 0; trial < 200; ++trial) {
+    // Steps of 0.2-0.4 m (waypoints within the acceptance radius), 0.4-1.2 m from the
+    // anchor and away from the zenith, where the azimuth loop pauses.
+    Vec3 from(coordinate(random), coordinate(random), 0.4 * coordinate(random));
+    from = from.normalized() * (0.8 + 0.4 * coordinate(random));
+    Vec3 step(coordinate(random), coordinate(random), coordinate(random));
+    const Vec3 to = from + step.normalized() * (0.3 + 0.1 * coordinate(random));
+    if (std::abs(to_tether(to).elevation) > 1.0 || std::abs(to_tether(from).elevation) > 1.0) {
+      continue;
+    }
+    largest_default =
+        std::max(largest_default, largest_deviation_of_step(PositionControlConfig{}, from, to));
+    largest_fast_reel = std::max(largest_fast_reel,
+                                 largest_deviation_of_step(proportional_only(1.0, 0.25, 0.2),
+                                                           from, to));
+  }
+  EXPECT_LT(largest_default, 0.15);   // of the step's length: 0.13 measured
+  EXPECT_GT(largest_fast_reel, 0.3);  // 0.34: the old reel gain bowed toward the anchor
 }
 
 TEST(PositionPrimitive, EachOutputIsClampedToItsLimit) {

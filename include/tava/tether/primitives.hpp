@@ -24,7 +24,9 @@ struct PidGains {
 };
 
 struct PositionControlConfig {
-  PidGains length{1.0, 0.0, 0.0};      // reel loop, (m/s) per m of length error
+  // Reel loop, (m/s) per m of length error. The elevation loop's time constant: a faster
+  // reel pulls the UAV toward its anchor (a contact, on an obstacle) before it swings round.
+  PidGains length{0.25, 0.0, 0.0};
   PidGains elevation{0.25, 0.0, 0.0};  // the Fotokite code's P gain, (rad/s) per rad
   PidGains azimuth{0.2, 0.0, 0.0};     // likewise
   double integral_limit = 0.5;         // anti-windup bound on each integrated error
