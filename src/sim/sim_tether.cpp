@@ -15,6 +15,9 @@ constexpr double kFaceTolerance = 1e-4;
 constexpr int kNudgeDoublings = 3;
 // Below this, two directions count as parallel (a UAV moving along its own tether).
 constexpr double kParallelTolerance = 1e-12;
+// Below this component along the edge the sweep bends the tether across the edge, not round
+// it, and the sweep's own axis is kept.
+constexpr double kEdgeBendAlignment = 0.1;
 
 bool is_free(const VoxelMap& map, const Vec3& point) {
   const std::optional<Index3> voxel = map.geometry().voxel_containing(point);
@@ -142,6 +145,14 @@ std::optional<Wrap> find_wrap(const VoxelMap& map, const Vec3& anchor, const Vec
     const int index = voxel[wrap.edge_axis];
     wrap.edge_low = grid.origin[wrap.edge_axis] + (index + first) * grid.resolution;
     wrap.edge_high = grid.origin[wrap.edge_axis] + (index + last + 1) * grid.resolution;
+    // A tether over an edge bends about the edge. Measured about the sweep's axis instead, a
+    // bend about the edge that has opened past release_angle can still read as closed (the
+    // incoming segment's slope tilts that axis off the edge), and the contact is held long
+    // after a real tether would have slid off.
+    const double along_edge = wrap.bend[wrap.edge_axis];
+    if (std::abs(along_edge) > kEdgeBendAlignment) {
+      wrap.bend = Vec3::Unit(wrap.edge_axis) * (along_edge > 0.0 ? 1.0 : -1.0);
+    }
   }
   return wrap;
 }
