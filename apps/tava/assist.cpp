@@ -297,6 +297,7 @@ int run_assist(const AssistOptions& options) {
       {"seed", options.seed},
       {"primitive", options.flight.primitive == PrimitiveKind::kPosition ? "position" : "velocity"},
       {"localization", localization_name(options.flight.localization)},
+      {"wander_radius_m", options.flight.wander_radius},
       {"outcome", to_string(report.outcome)},
       {"reason", report.reason},
       {"landed", report.landed},

@@ -50,6 +50,11 @@ void add_flight_options(CLI::App& command, FlightOptions& options) {
       .add_option("--prior-tension", options.prior_tension,
                   "the tension estimate's starting value, newtons")
       ->check(CLI::Range(TensionEstimateConfig{}.min_tension, TensionEstimateConfig{}.max_tension));
+  command
+      .add_option("--wander-radius", options.wander_radius,
+                  "edges the free segment passes this close to, metres, may be wrapped: the "
+                  "follower tests them too (0: only the planned contacts)")
+      ->check(CLI::Range(0.0, 1.0));
 }
 
 const char* localization_name(LocalizationModel model) {
@@ -77,6 +82,12 @@ void configure_executor(const FlightOptions& options, const VoxelMap& map, Execu
   config.follower.localization = options.localization;
   config.tension.prior_tension = options.prior_tension;
   config.estimate_plausible = plausible_estimate_rule(map, options.plausibility_margin);
+  config.follower.wander_contact = nullptr;
+  if (options.wander_radius > 0.0) {
+    WanderContactConfig wander;
+    wander.radius = options.wander_radius;
+    config.follower.wander_contact = wander_contact_lookup(map, wander);
+  }
 }
 
 std::function<bool(const Vec3&)> plausible_estimate_rule(const VoxelMap& map, double margin) {

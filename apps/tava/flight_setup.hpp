@@ -12,6 +12,7 @@
 #include "cli_common.hpp"
 #include "tava/assist/executor.hpp"
 #include "tava/sim/tethered_uav_sim.hpp"
+#include "tava/tether/wander_contact.hpp"
 
 namespace CLI {
 class App;
@@ -30,6 +31,9 @@ struct FlightOptions {
                                                         // true horizontal tension, N
   double prior_tension = TensionEstimateConfig{}.prior_tension;  // --prior-tension, N: the
                                                                  // estimate's starting value
+  double wander_radius = WanderContactConfig{}.radius;  // --wander-radius, m: edges the free
+                                                        // segment passes this close to are
+                                                        // candidates (0: planned ones only)
 };
 void add_flight_options(CLI::App& command, FlightOptions& options);
 
@@ -41,8 +45,8 @@ const char* localization_name(LocalizationModel model);
 SimConfig sim_config_for(const Scenario& scenario, std::uint64_t seed, const FlightOptions& options,
                          bool contact_slip);
 
-// The executor's primitive, localization model, tension prior and plausibility rule from the
-// options.
+// The executor's primitive, localization model, tension prior, wander contacts and
+// plausibility rule from the options.
 // `map` must outlive the executor.
 void configure_executor(const FlightOptions& options, const VoxelMap& map, ExecutorConfig& config);
 

@@ -149,6 +149,7 @@ int run_fly(const FlyOptions& options) {
         {"samples", executor.tension().samples_used()}}},
       {"seed", options.seed},
       {"contact_feedback", options.contact_feedback},
+      {"wander_radius_m", options.flight.wander_radius},
       {"completed", flight.outcome == ExecutionOutcome::kCompleted},
       {"outcome", to_string(flight.outcome)},
       {"reason", flight.reason},

@@ -86,6 +86,7 @@ TEST_F(CliTest, FlyTwoContactPathWithoutCollision) {
   const nlohmann::json json = nlohmann::json::parse(result.out);
   EXPECT_TRUE(json["completed"].get<bool>()) << json["reason"];
   EXPECT_TRUE(json["contact_feedback"].get<bool>());
+  EXPECT_DOUBLE_EQ(json["wander_radius_m"].get<double>(), 0.2);
   EXPECT_EQ(json["contacts"]["planned_max"], 2);
   EXPECT_GE(json["contacts"]["formed"].get<int>(), 2);
   EXPECT_EQ(json["collisions"], 0);
@@ -108,6 +109,9 @@ TEST_F(CliTest, FlyRejectsBadPathsAndOptions) {
   EXPECT_EQ(tava("fly --scenario " + kLab + " --path " + fine + " --primitive sideways").exit_code,
             2);
   EXPECT_EQ(tava("fly --scenario " + kLab).exit_code, 2);
+  EXPECT_EQ(tava("fly --scenario " + kLab + " --path " + fine + " --wander-radius -0.1").exit_code,
+            2);
+  EXPECT_EQ(tava("fly --scenario " + kLab + " --path " + fine + " --wander-radius 2").exit_code, 2);
 }
 
 // The pillar room with one task behind the pillar.

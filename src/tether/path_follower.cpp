@@ -114,47 +114,83 @@ PathFollower::PathFollower(std::vector<PlannedWaypoint> path, const Vec3& view_t
     throw std::invalid_argument(
         "PathFollower: contact feedback needs sweeps, tolerance, sine >= 0");
   }
+  candidate_stacks_.resize(path_.size());
   edges_.resize(path_.size());
-  for (std::size_t index = 0; index < path_.size(); ++index) {
-    const std::vector<ContactPoint>& planned = path_[index].stack;
-    edges_[index].resize(planned.size());
-    for (std::size_t entry = 1; entry < planned.size() && config_.contact_feedback.edge; ++entry) {
-      edges_[index][entry] = config_.contact_feedback.edge(planned[entry]);
-    }
-  }
   wrap_sides_.resize(path_.size());
   for (std::size_t index = 0; index < path_.size(); ++index) {
     const std::vector<ContactPoint>& planned = path_[index].stack;
-    wrap_sides_[index].assign(planned.size(), Vec3::Zero());
+    std::vector<ContactPoint>& candidates = candidate_stacks_[index];
+    candidates = planned;
+    std::optional<WanderContact> wander;
+    if (config_.wander_contact && config_.check_wrap_side) {
+      wander = config_.wander_contact(path_[index]);
+    }
+    if (wander) {
+      const ContactPoint& below = planned.back();
+      const double segment = (wander->point - below.point).norm();
+      candidates.push_back({wander->point, wander->object, segment, below.static_length + segment});
+    }
+    edges_[index].resize(candidates.size());
+    for (std::size_t entry = 1; entry < candidates.size() && config_.contact_feedback.edge;
+         ++entry) {
+      edges_[index][entry] = config_.contact_feedback.edge(candidates[entry]);
+    }
+    wrap_sides_[index].assign(candidates.size(), Vec3::Zero());
     for (std::size_t entry = 1; entry < planned.size(); ++entry) {
-      const Vec3& below = planned[entry - 1].point;
-      const Vec3& contact = planned[entry].point;
-      const Vec3& next =
-          entry + 1 < planned.size() ? planned[entry + 1].point : path_[index].position;
-      // The plane the tether sweeps across when it wraps: through the anchor below and the
-      // contact's edge where the edge is known (then the answer does not depend on where
-      // along the edge the contact sits, nor, for a vertical edge, on the sag), else through
-      // the anchor below and the contact, square to the plane the plan bends in.
-      Vec3 normal = Vec3::Zero();
-      if (const std::optional<ContactEdge>& edge = edges_[index][entry]) {
-        normal = (edge->high - edge->low).cross(edge->low - below);
-      }
-      if (!(normal.norm() > kParallelBend)) {
-        const Vec3 incoming = contact - below;
-        normal = incoming.cross(next - contact).cross(incoming);
-      }
-      if (!(normal.norm() > kParallelBend)) {
-        continue;  // a plan that does not bend there says nothing about the sides
-      }
-      normal.normalize();
-      // Oriented toward the wrapped side: where the plan goes on from the contact.
-      wrap_sides_[index][entry] = (next - below).dot(normal) >= 0.0 ? normal : -normal;
+      wrap_sides_[index][entry] = planned_wrap_side(index, entry);
+    }
+    if (wander) {
+      wrap_sides_[index].back() = wander_wrap_side(index, *wander);
     }
   }
   sync_stack(path_.front());
   anchored_ = stack_;
   status_.contact_count = stack_.contact_count();
   status_.estimate = stack_.reel();
+}
+
+Vec3 PathFollower::planned_wrap_side(std::size_t index, std::size_t entry) const {
+  const std::vector<ContactPoint>& planned = path_[index].stack;
+  const Vec3& below = planned[entry - 1].point;
+  const Vec3& contact = planned[entry].point;
+  const Vec3& next = entry + 1 < planned.size() ? planned[entry + 1].point : path_[index].position;
+  // The plane the tether sweeps across when it wraps: through the anchor below and the
+  // contact's edge where the edge is known (then the answer does not depend on where along
+  // the edge the contact sits, nor, for a vertical edge, on the sag), else through the anchor
+  // below and the contact, square to the plane the plan bends in.
+  Vec3 normal = Vec3::Zero();
+  if (const std::optional<ContactEdge>& edge = edges_[index][entry]) {
+    normal = (edge->high - edge->low).cross(edge->low - below);
+  }
+  if (!(normal.norm() > kParallelBend)) {
+    const Vec3 incoming = contact - below;
+    normal = incoming.cross(next - contact).cross(incoming);
+  }
+  if (!(normal.norm() > kParallelBend)) {
+    return Vec3::Zero();  // a plan that does not bend there says nothing about the sides
+  }
+  normal.normalize();
+  // Oriented toward the wrapped side: where the plan goes on from the contact.
+  return (next - below).dot(normal) >= 0.0 ? normal : -normal;
+}
+
+Vec3 PathFollower::wander_wrap_side(std::size_t index, const WanderContact& wander) const {
+  const Vec3& below = path_[index].stack.back().point;
+  // The same plane as a planned contact's, but the plan does not bend there: the wrapped side
+  // is the one the UAV reaches by wandering toward_wrap.
+  Vec3 normal = Vec3::Zero();
+  if (const std::optional<ContactEdge>& edge = edges_[index].back()) {
+    normal = (edge->high - edge->low).cross(edge->low - below);
+  }
+  if (!(normal.norm() > kParallelBend)) {
+    const Vec3 incoming = wander.point - below;
+    normal = incoming.cross(wander.toward_wrap).cross(incoming);
+  }
+  if (!(normal.norm() > kParallelBend)) {
+    return Vec3::Zero();
+  }
+  normal.normalize();
+  return wander.toward_wrap.dot(normal) >= 0.0 ? normal : -normal;
 }
 
 bool PathFollower::sync_stack(const PlannedWaypoint& waypoint) {
@@ -260,7 +296,7 @@ ContactStack PathFollower::reanchor(const ContactStack& base, std::size_t source
 
 PathFollower::Candidates PathFollower::candidates() const {
   const std::size_t current = status_.waypoint;
-  const std::vector<ContactPoint>& now = path_[current].stack;
+  const std::vector<ContactPoint>& now = candidate_stacks_[current];
   if (!config_.check_wrap_side) {
     return {current, now.size()};  // without the side test, nothing could tell a release
   }
@@ -268,7 +304,7 @@ PathFollower::Candidates PathFollower::candidates() const {
   // the plan let it go, and may wrap it again: while the current stack is a prefix of the
   // deepest stack the tether has wrapped since the plan last diverged, that stack is the
   // candidate, and the side test decides.
-  const std::vector<ContactPoint>& kept = path_[kept_source_].stack;
+  const std::vector<ContactPoint>& kept = candidate_stacks_[kept_source_];
   if (kept_count_ + 1 <= now.size()) {
     return {current, now.size()};
   }
@@ -282,7 +318,7 @@ PathFollower::Candidates PathFollower::candidates() const {
 
 bool PathFollower::wraps(const Candidates& candidates, std::size_t top,
                          const TetherReading& reading) const {
-  const std::vector<ContactPoint>& entries = path_[candidates.source].stack;
+  const std::vector<ContactPoint>& entries = candidate_stacks_[candidates.source];
   const Vec3& below = entries[top - 1].point;
   // The UAV where it would be were the tether not wrapped here: the sensed direction with the
   // free length from the anchor below (only this reading is right when the answer is no).
@@ -327,7 +363,7 @@ bool PathFollower::wraps(const Candidates& candidates, std::size_t top,
 
 ContactStack PathFollower::wrapped_prefix(const Candidates& candidates,
                                           const TetherReading& reading) const {
-  const std::vector<ContactPoint>& entries = path_[candidates.source].stack;
+  const std::vector<ContactPoint>& entries = candidate_stacks_[candidates.source];
   ContactStack wrapped(stack_.reel());
   for (std::size_t entry = 1; entry < candidates.count; ++entry) {
     if (entries[entry].static_length > reading.arc_length + kFreeLengthTolerance) {

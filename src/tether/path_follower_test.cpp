@@ -564,6 +564,63 @@ TEST(PathFollower, KeepsAndRetakesContactsThePlanLetGo) {
   EXPECT_LT((follower.status().estimate - after).norm(), 1e-6);
 }
 
+// An edge the plan runs the tether 2 cm past (a wander contact): the tether wraps it once the
+// UAV wanders across, and with the lookup the follower localizes from it; without, from the
+// planned contact below it.
+TEST(PathFollower, LocalizesFromAWanderContactTheTetherWraps) {
+  // All in the plane z = 1, so contact feedback leaves the contacts where they are.
+  const Vec3 reel(0.0, 0.0, 1.0);
+  const Vec3 planned_contact(2.0, 0.0, 1.0);
+  ContactStack planned(reel);
+  planned.push(planned_contact, 1);
+  const Vec3 waypoint(3.0, 0.5, 1.0);
+  const std::vector<PlannedWaypoint> path = plan(planned, {waypoint});
+  const Vec3 edge_point(2.5, 0.27, 1.0);  // 2 cm off the free segment, on its +y side
+  const Vec3 toward = Vec3(-0.5, 1.0, 0.0).normalized();
+  // Wrapped there: bent 20 degrees round it, toward +y.
+  const Vec3 across = edge_point + 0.6 * Vec3(0.664, 0.748, 0.0);
+  const double static_at_edge = 2.0 + (edge_point - planned_contact).norm();
+  const TetherCoordinates past = to_tether(across - edge_point);
+  const TetherReading wrapped_twice{static_at_edge + past.length, past.elevation, past.azimuth};
+  const TetherCoordinates short_of = to_tether(waypoint - planned_contact);
+  const TetherReading wrapped_once{2.0 + short_of.length, short_of.elevation, short_of.azimuth};
+  PathFollowerConfig config;
+  config.localization = LocalizationModel::kStraight;
+  config.require_view_on_target = false;
+  config.acceptance_radius = 0.0;
+  config.contact_feedback.edge = [](const ContactPoint& point) -> std::optional<ContactEdge> {
+    return ContactEdge{{point.point.x(), point.point.y(), 0.0},
+                       {point.point.x(), point.point.y(), 3.0}};
+  };
+  config.wander_contact = [&](const PlannedWaypoint&) -> std::optional<WanderContact> {
+    return WanderContact{edge_point, 1, toward, 0.02};
+  };
+  PathFollower follower(path, Vec3(5.0, 0.0, 0.0), RateLimits{}, config);
+  follower.tick(wrapped_once, {}, kTick);
+  EXPECT_EQ(follower.status().contact_count, 1U);
+  EXPECT_EQ(follower.status().wrapped_count, 1U);
+  EXPECT_LT((follower.status().estimate - waypoint).norm(), 1e-9);
+  follower.tick(wrapped_twice, {}, kTick);
+  EXPECT_EQ(follower.status().contact_count, 1U);  // the plan's stack is unchanged
+  EXPECT_EQ(follower.status().wrapped_count, 2U);
+  EXPECT_LT((follower.status().estimate - across).norm(), 1e-6);
+  // Back at the waypoint, 1.8 degrees short of the edge's plane: within the release
+  // hysteresis. Clearly back: released.
+  follower.tick(wrapped_once, {}, kTick);
+  EXPECT_EQ(follower.status().wrapped_count, 2U);
+  const Vec3 clearly = planned_contact + Vec3(1.0, 0.3, 0.0);
+  const TetherCoordinates clear_of = to_tether(clearly - planned_contact);
+  follower.tick({2.0 + clear_of.length, clear_of.elevation, clear_of.azimuth}, {}, kTick);
+  EXPECT_EQ(follower.status().wrapped_count, 1U);
+  EXPECT_LT((follower.status().estimate - clearly).norm(), 1e-9);
+
+  config.wander_contact = nullptr;
+  PathFollower unaware(path, Vec3(5.0, 0.0, 0.0), RateLimits{}, config);
+  unaware.tick(wrapped_twice, {}, kTick);
+  EXPECT_EQ(unaware.status().wrapped_count, 1U);
+  EXPECT_GT((unaware.status().estimate - across).norm(), 0.05);
+}
+
 TEST(PathFollower, BadConstruction) {
   EXPECT_THROW(PathFollower({}, Vec3::Zero(), RateLimits{}), std::invalid_argument);
   PlannedWaypoint no_stack;

@@ -28,6 +28,17 @@ struct ContactEdge {
 // The edge of a planned contact, or nothing where it cannot slide (a corner, an unknown edge).
 using ContactEdgeLookup = std::function<std::optional<ContactEdge>(const ContactPoint&)>;
 
+// An edge the tether may wrap near a waypoint though the plan runs it straight past: the
+// free segment to the waypoint passes within the hover wander of it (wander_contact.hpp).
+struct WanderContact {
+  Vec3 point = Vec3::Zero();        // on the edge, the planner's offset out of the obstacle
+  ObjectId object = kFreeSpace;     // the obstacle
+  Vec3 toward_wrap = Vec3::Zero();  // unit: the UAV moving this way from the waypoint wraps it
+  double wander_needed = 0.0;       // m: how far it must move that way
+};
+// The wander contact of a planned waypoint (its active anchor and position), or nothing.
+using WanderContactLookup = std::function<std::optional<WanderContact>(const PlannedWaypoint&)>;
+
 // Contact feedback: each tick the contacts of the stack are moved along their edges to where
 // a taut frictionless tether would lie given the measured direction of the free segment, and
 // the UAV is localized from there (docs/architecture.md, "Tether-based localization").
@@ -56,6 +67,10 @@ struct PathFollowerConfig {
   bool check_wrap_side = true;
   double unwrapped_side = 0.0;
   double release_side = 0.05;
+  // Each waypoint's wander contact joins its candidates, above the planned ones, and the side
+  // test decides whether the tether wraps it (needs check_wrap_side). Empty: planned contacts
+  // only. docs/architecture.md, "Contacts the wander makes".
+  WanderContactLookup wander_contact;
 };
 
 struct FollowerCommand {
@@ -102,12 +117,16 @@ class PathFollower {
   // prefix, pushes the rest); returns whether it changed, resetting the position loops then.
   bool sync_stack(const PlannedWaypoint& waypoint);
   FollowerCommand hold(const char* reason);
+  // The wrap-side normal (wrap_sides_) of planned contact `entry` of waypoint `index`, and of
+  // the waypoint's wander contact; zero where the sides cannot be told apart.
+  Vec3 planned_wrap_side(std::size_t index, std::size_t entry) const;
+  Vec3 wander_wrap_side(std::size_t index, const WanderContact& wander) const;
   // The position from a reading with the contacts the tether wraps (wrapped_prefix), moved by
   // feedback (kept in anchored_, and what the loops fly about); NaN when the reading is
   // negative.
   Vec3 locate(const TetherReading& reading);
   // The contacts the tether may wrap: the first `count` entries (reel included) of waypoint
-  // `source`'s planned stack.
+  // `source`'s candidate stack.
   struct Candidates {
     std::size_t source;
     std::size_t count;
@@ -129,6 +148,9 @@ class PathFollower {
   TetherRateCommand tether_command(const TetherReading& reading, double dt);
 
   std::vector<PlannedWaypoint> path_;
+  // Per waypoint, the contacts the tether may wrap there: the planned stack, then the wander
+  // contact where there is one. What candidates(), wraps() and wrapped_prefix() read.
+  std::vector<std::vector<ContactPoint>> candidate_stacks_;
   Vec3 view_target_;
   RateLimits limits_;
   PathFollowerConfig config_;
@@ -138,9 +160,9 @@ class PathFollower {
   ContactStack last_wrapped_;      // last tick's wrapped contacts, as planned (not moved)
   std::size_t kept_source_ = 0;    // the deepest stack wrapped since the plan diverged: whose
   std::size_t kept_count_ = 0;     // and how many contacts of it
-  // The edge of every planned contact, per waypoint and stack entry (entry 0, the reel: none).
+  // The edge of every candidate contact, per waypoint and entry (entry 0, the reel: none).
   std::vector<std::vector<std::optional<ContactEdge>>> edges_;
-  // At every planned contact, per waypoint and stack entry, the unit normal of the plane the
+  // At every candidate contact, per waypoint and entry, the unit normal of the plane the
   // tether sweeps across as it wraps, pointing to the wrapped side (zero where the plan runs
   // straight; entry 0 unused).
   std::vector<std::vector<Vec3>> wrap_sides_;
