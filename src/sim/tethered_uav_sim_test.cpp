@@ -111,6 +111,7 @@ TEST(TetheredUavSim, HoverWanderMatchesThePublishedStability) {
     for (const Vec3& position : positions) mean += position;
     mean /= static_cast<double>(positions.size());
     std::vector<double> distances;
+    distances.reserve(positions.size());
     for (const Vec3& position : positions) distances.push_back((position - mean).norm());
     std::sort(distances.begin(), distances.end());
     const double percentile95 = distances[distances.size() * 95 / 100];

@@ -74,9 +74,8 @@ TEST(PositionPrimitive, DefaultGainsFlyAStepNearlyStraight) {
     }
     largest_default =
         std::max(largest_default, largest_deviation_of_step(PositionControlConfig{}, from, to));
-    largest_fast_reel = std::max(largest_fast_reel,
-                                 largest_deviation_of_step(proportional_only(1.0, 0.25, 0.2),
-                                                           from, to));
+    largest_fast_reel = std::max(
+        largest_fast_reel, largest_deviation_of_step(proportional_only(1.0, 0.25, 0.2), from, to));
   }
   EXPECT_LT(largest_default, 0.15);   // of the step's length: 0.13 measured
   EXPECT_GT(largest_fast_reel, 0.3);  // 0.34: the old reel gain bowed toward the anchor

@@ -14,8 +14,8 @@ std::optional<WanderContact> wander_contact(const VoxelMap& map, const Vec3& anc
                                             const ContactPlannerConfig& contacts) {
   const Vec3 along = end - anchor;
   const double length = along.norm();
-  if (!(length > config.min_anchor_distance) || config.directions <= 0 ||
-      !(config.radius > 0.0) || !line_of_sight(map, anchor, end).clear) {
+  if (!(length > config.min_anchor_distance) || config.directions <= 0 || !(config.radius > 0.0) ||
+      !line_of_sight(map, anchor, end).clear) {
     return std::nullopt;
   }
   const Vec3 axis = along / length;

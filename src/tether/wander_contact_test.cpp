@@ -80,12 +80,12 @@ TEST(WanderContact, MatchesLineOfSightOnRandomSegments) {
     if (contact) {
       ++found;
       EXPECT_LE(contact->wander_needed, config.radius);
-      EXPECT_TRUE(line_of_sight(map, anchor, end + (contact->wander_needed - 1e-3) *
-                                                     contact->toward_wrap)
-                      .clear);
-      EXPECT_FALSE(line_of_sight(map, anchor, end + (contact->wander_needed + 1e-3) *
-                                                      contact->toward_wrap)
-                       .clear);
+      EXPECT_TRUE(
+          line_of_sight(map, anchor, end + (contact->wander_needed - 1e-3) * contact->toward_wrap)
+              .clear);
+      EXPECT_FALSE(
+          line_of_sight(map, anchor, end + (contact->wander_needed + 1e-3) * contact->toward_wrap)
+              .clear);
     } else {
       ++none;
       const Vec3 axis = (end - anchor).normalized();
@@ -93,7 +93,8 @@ TEST(WanderContact, MatchesLineOfSightOnRandomSegments) {
       const Vec3 second = axis.cross(first);
       for (int way = 0; way < config.directions; ++way) {
         const double angle = 2.0 * std::numbers::pi * way / config.directions;
-        const Vec3 moved = end + config.radius * (std::cos(angle) * first + std::sin(angle) * second);
+        const Vec3 moved =
+            end + config.radius * (std::cos(angle) * first + std::sin(angle) * second);
         const std::optional<Index3> voxel = map.geometry().voxel_containing(moved);
         EXPECT_TRUE(!voxel || map.occupied(*voxel) || line_of_sight(map, anchor, moved).clear);
       }
