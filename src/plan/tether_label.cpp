@@ -17,7 +17,8 @@ TetherLabels::TetherLabels(const VoxelMap& map, const Vec3& reel, const RiskSear
       config_(config),
       // The same margin as plan_contacts, so the search and the planned path agree on relaxing.
       triangle_margin_(config.contacts.relax_margin),
-      table_(std::bit_ceil(std::clamp(2 * expected_facts, kMinTableSize, kMaxInitialTableSize))) {
+      table_(std::bit_ceil(std::clamp(2 * expected_facts, kMinTableSize, kMaxInitialTableSize))),
+      recent_(map.geometry().voxel_count(), RecentStep{}) {
   if (map.geometry().voxel_count() > std::numeric_limits<std::uint32_t>::max()) {
     throw std::invalid_argument("TetherLabels: the grid has too many voxels");
   }
@@ -142,6 +143,8 @@ TetherLabels::Outcome TetherLabels::finish(std::uint32_t node, std::size_t voxel
 const TetherLabels::Outcome& TetherLabels::cached_step(std::uint32_t node, std::size_t from,
                                                        std::size_t to, int move,
                                                        const StepCostModel& costs) {
+  RecentStep& recent = recent_.at(to);
+  if (recent.node == node) return recent.outcome;
   const std::uint32_t at = fact(node, to);
   if (facts_[at].outcome.node == kUncomputed) {
     if (!config_.traverse_aware) {
@@ -158,7 +161,10 @@ const TetherLabels::Outcome& TetherLabels::cached_step(std::uint32_t node, std::
       }
     }
   }
-  if (facts_[at].outcome.node != kWraps) return facts_[at].outcome;
+  if (facts_[at].outcome.node != kWraps) {
+    recent = {node, facts_[at].outcome};
+    return recent.outcome;
+  }
   const std::size_t slot =
       static_cast<std::size_t>(facts_[at].wrap_block) * kMoveCount + static_cast<std::size_t>(move);
   if (wrap_outcomes_[slot].node == kUncomputed) {

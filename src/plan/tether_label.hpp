@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "tava/plan/paged_array.hpp"
 #include "tava/plan/risk_search.hpp"
 
 namespace tava::plan_detail {
@@ -98,6 +99,15 @@ class TetherLabels {
   static constexpr std::uint64_t kEmptyKey = ~std::uint64_t{0};
   std::vector<Slot> table_;  // a power of two long, at most half full
   std::vector<Fact> facts_;
+  // Per voxel, the last step outcome that did not wrap, and the label it was for. Most steps
+  // into a voxel come from its neighbours' expansions with the same label (the reel's, over
+  // most of a room): this array answers them without the large table and its records.
+  struct RecentStep {
+    std::uint32_t node = kNone;
+    Outcome outcome;
+  };
+  static constexpr std::size_t kRecentPage = 4096;
+  PagedArray<RecentStep, kRecentPage> recent_;
   std::vector<Outcome> wrap_outcomes_;  // kMoveCount per block
   // Anchors met twice (the same point, in units of 0.1 mm, over the same stack) share a node.
   std::map<std::array<std::int64_t, 4>, std::uint32_t> interned_;
