@@ -71,6 +71,29 @@ TetherRateCommand sensed_rates(const TetherCoordinates& chord, const TetherRateC
           (later.elevation - earlier.elevation) / (2.0 * kRateDifferenceStep), rates.azimuth_rate};
 }
 
+// The unit normal of the plane the tether sweeps across as it wraps a contact, oriented so
+// that `wrapped_side` (a direction from `below`) points into it: the plane through the anchor
+// below and the contact's edge where the edge is known (then the answer does not depend on
+// where along the edge the contact sits, nor, for a vertical edge, on the sag), else through
+// the anchor below and the contact, square to the plane of the bend toward `wrapped_side`.
+// Zero where the sides cannot be told apart.
+Vec3 sweep_plane_normal(const std::optional<ContactEdge>& edge, const Vec3& below,
+                        const Vec3& contact, const Vec3& wrapped_side) {
+  Vec3 normal = Vec3::Zero();
+  if (edge) {
+    normal = (edge->high - edge->low).cross(edge->low - below);
+  }
+  if (!(normal.norm() > kParallelBend)) {
+    const Vec3 incoming = contact - below;
+    normal = incoming.cross(wrapped_side).cross(incoming);
+  }
+  if (!(normal.norm() > kParallelBend)) {
+    return Vec3::Zero();
+  }
+  normal.normalize();
+  return wrapped_side.dot(normal) >= 0.0 ? normal : -normal;
+}
+
 }  // namespace
 
 PathFollower::PathFollower(std::vector<PlannedWaypoint> path, const Vec3& view_target,
@@ -137,60 +160,23 @@ PathFollower::PathFollower(std::vector<PlannedWaypoint> path, const Vec3& view_t
     }
     wrap_sides_[index].assign(candidates.size(), Vec3::Zero());
     for (std::size_t entry = 1; entry < planned.size(); ++entry) {
-      wrap_sides_[index][entry] = planned_wrap_side(index, entry);
+      const Vec3& below = planned[entry - 1].point;
+      const Vec3& next =
+          entry + 1 < planned.size() ? planned[entry + 1].point : path_[index].position;
+      // Toward where the plan goes on from the contact.
+      wrap_sides_[index][entry] = sweep_plane_normal(edges_[index][entry], below,
+                                                     planned[entry].point, next - below);
     }
     if (wander) {
-      wrap_sides_[index].back() = wander_wrap_side(index, *wander);
+      // The plan does not bend there: the wrapped side is the one the wander reaches.
+      wrap_sides_[index].back() = sweep_plane_normal(edges_[index].back(), planned.back().point,
+                                                     wander->point, wander->toward_wrap);
     }
   }
   sync_stack(path_.front());
   anchored_ = stack_;
   status_.contact_count = stack_.contact_count();
   status_.estimate = stack_.reel();
-}
-
-Vec3 PathFollower::planned_wrap_side(std::size_t index, std::size_t entry) const {
-  const std::vector<ContactPoint>& planned = path_[index].stack;
-  const Vec3& below = planned[entry - 1].point;
-  const Vec3& contact = planned[entry].point;
-  const Vec3& next = entry + 1 < planned.size() ? planned[entry + 1].point : path_[index].position;
-  // The plane the tether sweeps across when it wraps: through the anchor below and the
-  // contact's edge where the edge is known (then the answer does not depend on where along
-  // the edge the contact sits, nor, for a vertical edge, on the sag), else through the anchor
-  // below and the contact, square to the plane the plan bends in.
-  Vec3 normal = Vec3::Zero();
-  if (const std::optional<ContactEdge>& edge = edges_[index][entry]) {
-    normal = (edge->high - edge->low).cross(edge->low - below);
-  }
-  if (!(normal.norm() > kParallelBend)) {
-    const Vec3 incoming = contact - below;
-    normal = incoming.cross(next - contact).cross(incoming);
-  }
-  if (!(normal.norm() > kParallelBend)) {
-    return Vec3::Zero();  // a plan that does not bend there says nothing about the sides
-  }
-  normal.normalize();
-  // Oriented toward the wrapped side: where the plan goes on from the contact.
-  return (next - below).dot(normal) >= 0.0 ? normal : -normal;
-}
-
-Vec3 PathFollower::wander_wrap_side(std::size_t index, const WanderContact& wander) const {
-  const Vec3& below = path_[index].stack.back().point;
-  // The same plane as a planned contact's, but the plan does not bend there: the wrapped side
-  // is the one the UAV reaches by wandering toward_wrap.
-  Vec3 normal = Vec3::Zero();
-  if (const std::optional<ContactEdge>& edge = edges_[index].back()) {
-    normal = (edge->high - edge->low).cross(edge->low - below);
-  }
-  if (!(normal.norm() > kParallelBend)) {
-    const Vec3 incoming = wander.point - below;
-    normal = incoming.cross(wander.toward_wrap).cross(incoming);
-  }
-  if (!(normal.norm() > kParallelBend)) {
-    return Vec3::Zero();
-  }
-  normal.normalize();
-  return wander.toward_wrap.dot(normal) >= 0.0 ? normal : -normal;
 }
 
 bool PathFollower::sync_stack(const PlannedWaypoint& waypoint) {

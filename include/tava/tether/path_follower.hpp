@@ -117,10 +117,6 @@ class PathFollower {
   // prefix, pushes the rest); returns whether it changed, resetting the position loops then.
   bool sync_stack(const PlannedWaypoint& waypoint);
   FollowerCommand hold(const char* reason);
-  // The wrap-side normal (wrap_sides_) of planned contact `entry` of waypoint `index`, and of
-  // the waypoint's wander contact; zero where the sides cannot be told apart.
-  Vec3 planned_wrap_side(std::size_t index, std::size_t entry) const;
-  Vec3 wander_wrap_side(std::size_t index, const WanderContact& wander) const;
   // The position from a reading with the contacts the tether wraps (wrapped_prefix), moved by
   // feedback (kept in anchored_, and what the loops fly about); NaN when the reading is
   // negative.
