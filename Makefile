@@ -70,7 +70,7 @@ bench: build
 	  --benchmark_out=$(DEMO_OUT)/bench.json --benchmark_out_format=json
 	@$(PYTHON) scripts/bench_report.py --bench $(DEMO_OUT)/bench.json \
 	  --edt-grid $(DEMO_OUT)/edt-grid.npy --linkage-samples $(DEMO_OUT)/linkage-samples.npy \
-	  --out docs/performance.md
+	  --tava $(BUILD)/tava --scenarios scenarios --out docs/performance.md
 	@echo "wrote docs/performance.md"
 
 # The tethered-motion experiments in the simulator, then the risk-aware planner against its

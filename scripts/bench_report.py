@@ -71,6 +71,13 @@ ROWS = [
      "the reference)", "BM_MinRiskFieldIndoor/iterations:2",
      "BM_MinRiskFieldIndoorReference/iterations:1", "time", "(speed-up over the first version)",
      None),
+    # `tava plan` as a user runs it (metric "cli": best wall-clock time of the command, from
+    # loading the scenario to writing the JSON).
+    ("`tava plan`, end to end", "indoor-mockup, grasp-sensor, viewpoint by utility",
+     "cli-plan-utility", None, "cli", "≤ 1 s", lambda ratio, fast: fast <= 1.0),
+    ("`tava plan`, manual viewpoint", "indoor-mockup, grasp-sensor to the paper's viewpoint "
+     "(4.95, 2.25, 1.55), A*", "cli-plan-manual", None, "cli", "≤ 1 s",
+     lambda ratio, fast: fast <= 1.0),
     # The simulator: metric "rtf" gives its real_time_factor counter (simulated s per wall s).
     ("simulator, hover", "iros-column, take-off and 60 s of hover, default SimConfig",
      "BM_SimHover60s/real_time", None, "rtf", "≫ 100× real time",
@@ -115,6 +122,17 @@ def time_scipy_linkage(samples_path: str, with_distances: bool, repeats: int = 5
     return best
 
 
+def time_tava_plan(tava: str, arguments: list, repeats: int = 3) -> float:
+    """Best wall-clock seconds of `tava plan` with `arguments`, the JSON written and dropped."""
+    best = float("inf")
+    for _ in range(repeats):
+        started = time.perf_counter()
+        subprocess.run([tava, "--quiet", "plan", *arguments, "--out", "/dev/null"], check=True,
+                       stdout=subprocess.DEVNULL)
+        best = min(best, time.perf_counter() - started)
+    return best
+
+
 def seconds_per_iteration(run: dict) -> float:
     scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[run["time_unit"]]
     return run["real_time"] * scale
@@ -146,8 +164,15 @@ def main() -> None:
     parser.add_argument("--edt-grid", required=True, help="NPY occupancy the EDT bench used")
     parser.add_argument("--linkage-samples", required=True,
                         help="NPY samples the UPGMA bench used (2000 x 4)")
+    parser.add_argument("--tava", required=True, help="the tava command line, for `tava plan`")
+    parser.add_argument("--scenarios", required=True, help="the shipped scenarios' folder")
     parser.add_argument("--out", required=True)
     args = parser.parse_args()
+    indoor = ["--scenario", f"{args.scenarios}/indoor-mockup.yaml", "--task", "grasp-sensor"]
+    cli_seconds = {
+        "cli-plan-utility": time_tava_plan(args.tava, indoor),
+        "cli-plan-manual": time_tava_plan(args.tava, [*indoor, "--viewpoint", "4.95,2.25,1.55"]),
+    }
 
     with open(args.bench, encoding="utf-8") as handle:
         report = json.load(handle)
@@ -176,6 +201,12 @@ def main() -> None:
         "|---|---|---|---|---|---|---|",
     ]
     for label, case, fast_name, reference_name, metric, target, predicate in ROWS:
+        if metric == "cli":
+            seconds = cli_seconds[fast_name]
+            met = "yes" if predicate(None, seconds) else "**no**"
+            lines.append(f"| {label} | {case} | {format_seconds(seconds)} (best of 3) | — | | "
+                         f"{target} | {met} |")
+            continue
         fast = runs.get(fast_name)
         if fast is None:
             lines.append(f"| {label} | {case} | (benchmark {fast_name} missing) | | | {target} | |")

@@ -164,8 +164,8 @@ PathFollower::PathFollower(std::vector<PlannedWaypoint> path, const Vec3& view_t
       const Vec3& next =
           entry + 1 < planned.size() ? planned[entry + 1].point : path_[index].position;
       // Toward where the plan goes on from the contact.
-      wrap_sides_[index][entry] = sweep_plane_normal(edges_[index][entry], below,
-                                                     planned[entry].point, next - below);
+      wrap_sides_[index][entry] =
+          sweep_plane_normal(edges_[index][entry], below, planned[entry].point, next - below);
     }
     if (wander) {
       // The plan does not bend there: the wrapped side is the one the wander reaches.

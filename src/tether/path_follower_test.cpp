@@ -466,6 +466,12 @@ TEST(PathFollower, ContactFeedbackReanchorsOnTheEdge) {
   EXPECT_NEAR((two_follower.anchored_stack().entries()[1].point - actual).norm(), 0.0, 1e-6);
 }
 
+// Every contact lies on a vertical edge from the floor to 3 m (a shaft's).
+std::optional<ContactEdge> vertical_edge(const ContactPoint& point) {
+  return ContactEdge{{point.point.x(), point.point.y(), 0.0},
+                     {point.point.x(), point.point.y(), 3.0}};
+}
+
 // The plan wraps a vertical edge at waypoint 0; the tether wraps it only once the UAV crosses
 // the plane through the reel and the edge. Before that the follower localizes (and flies) from
 // the reel; after it, from the contact; with the check off it believes the plan throughout.
@@ -483,10 +489,6 @@ TEST(PathFollower, LocalizesWithTheContactsTheTetherWraps) {
   const TetherReading unwrapped{straight.length, straight.elevation, straight.azimuth};
   const TetherCoordinates free = to_tether(after - contact);
   const TetherReading wrapped{contact.norm() + free.length, free.elevation, free.azimuth};
-  const auto vertical_edge = [](const ContactPoint& point) -> std::optional<ContactEdge> {
-    return ContactEdge{{point.point.x(), point.point.y(), 0.0},
-                       {point.point.x(), point.point.y(), 3.0}};
-  };
   for (const bool edge_known : {false, true}) {
     SCOPED_TRACE(edge_known ? "edge known" : "no edge");
     PathFollowerConfig config;
@@ -541,10 +543,7 @@ TEST(PathFollower, KeepsAndRetakesContactsThePlanLetGo) {
   config.localization = LocalizationModel::kStraight;
   config.require_view_on_target = false;
   config.acceptance_radius = 0.01;
-  config.contact_feedback.edge = [](const ContactPoint& point) -> std::optional<ContactEdge> {
-    return ContactEdge{{point.point.x(), point.point.y(), 0.0},
-                       {point.point.x(), point.point.y(), 3.0}};
-  };
+  config.contact_feedback.edge = vertical_edge;
   PathFollower follower(path, Vec3(5.0, 0.0, 0.0), RateLimits{}, config);
   follower.tick(reading_at(after, true), {}, kTick);  // reaches waypoint 0, wrapped
   ASSERT_EQ(follower.status().waypoint, 1U);
@@ -588,10 +587,7 @@ TEST(PathFollower, LocalizesFromAWanderContactTheTetherWraps) {
   config.localization = LocalizationModel::kStraight;
   config.require_view_on_target = false;
   config.acceptance_radius = 0.0;
-  config.contact_feedback.edge = [](const ContactPoint& point) -> std::optional<ContactEdge> {
-    return ContactEdge{{point.point.x(), point.point.y(), 0.0},
-                       {point.point.x(), point.point.y(), 3.0}};
-  };
+  config.contact_feedback.edge = vertical_edge;
   config.wander_contact = [&](const PlannedWaypoint&) -> std::optional<WanderContact> {
     return WanderContact{edge_point, 1, toward, 0.02};
   };
