@@ -32,6 +32,7 @@ std::vector<Vec3> centres_of(const GridGeometry& geometry, const std::vector<Ind
 ContactPlannerConfig tether_rule_of(const PlanningWorld& world, const RiskSearchConfig& search) {
   ContactPlannerConfig contacts = search.contacts;
   contacts.max_tether_length = std::min(contacts.max_tether_length, world.max_tether_length);
+  if (contacts.clearance == nullptr) contacts.clearance = world.tether_clearance;
   return contacts;
 }
 

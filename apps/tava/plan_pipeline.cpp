@@ -18,21 +18,22 @@ PlanningSetup::PlanningSetup(const LoadedMap& loaded)
   distance_ = compute_field(FieldName::kDistance, loaded, ms);
   visibility_ = compute_field(FieldName::kVisibility, loaded, ms);
   inflated_ = inflate_obstacles(loaded.map, distance_, loaded.scenario.uav.radius);
-  tether_map_ = with_tether_margin(loaded.map, loaded.scenario.uav.tether_margin,
-                                   {loaded.scenario.ugv.reel_position()});
+  tether_clearance_ = TetherClearance(loaded.map, loaded.scenario.uav.tether_margin,
+                                      {loaded.scenario.ugv.reel_position()});
   fields_ms_ = milliseconds_since(clock);
 }
 
 PlanningWorld PlanningSetup::world() const {
   const Scenario& scenario = loaded_.scenario;
-  return PlanningWorld{tether_map_,
+  return PlanningWorld{loaded_.map,
                        inflated_,
                        distance_,
                        visibility_,
                        scenario.ugv.reel_position(),
                        scenario.uav.radius,
                        scenario.uav.max_tether_length,
-                       model_.exposure_for_step(distance_.geometry.resolution)};
+                       model_.exposure_for_step(distance_.geometry.resolution),
+                       &tether_clearance_};
 }
 
 Vec3 PlanningSetup::default_start() const {

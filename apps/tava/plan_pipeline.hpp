@@ -48,7 +48,7 @@ class PlanningSetup {
   const LoadedMap& loaded_;
   ScalarField distance_;
   ScalarField visibility_;
-  VoxelMap tether_map_;  // the map with a margin around objects that forbid contact
+  TetherClearance tether_clearance_;  // uav.tether_margin around objects that forbid contact
   InflatedMask inflated_;
   RiskModel model_;
   double fields_ms_ = 0.0;

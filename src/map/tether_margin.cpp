@@ -6,6 +6,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include "tava/map/ray_cast.hpp"
+
 namespace tava {
 
 VoxelMap with_tether_margin(const VoxelMap& map, double margin,
@@ -58,6 +60,36 @@ VoxelMap with_tether_margin(const VoxelMap& map, double margin,
     }
   }
   return grown;
+}
+
+TetherClearance::TetherClearance(const VoxelMap& map, double margin,
+                                 const std::vector<Vec3>& keep_free)
+    : grown_(with_tether_margin(map, margin, keep_free)), margin_(margin) {
+  // Only what forbids contact stays: the real map's line of sight already keeps the tether out
+  // of the objects that allow it.
+  for (std::size_t index = 0; index < grown_.geometry().voxel_count(); ++index) {
+    const ObjectId object = grown_.object_at(index);
+    if (object != kFreeSpace && grown_.object(object).tether_contact_allowed) {
+      grown_.set(index, kFreeSpace);
+    }
+  }
+}
+
+double TetherClearance::anchor_skip() const {
+  return margin_ == 0.0 ? 0.0 : margin_ + std::sqrt(3.0) * grown_.geometry().resolution;
+}
+
+ObjectId TetherClearance::violated_by(const Vec3& anchor, const Vec3& end,
+                                      bool end_is_anchor) const {
+  if (margin_ == 0.0) return kFreeSpace;
+  const Vec3 along = end - anchor;
+  const double length = along.norm();
+  const double skip = anchor_skip();
+  if (!(length > (end_is_anchor ? 2.0 : 1.0) * skip)) return kFreeSpace;
+  const Vec3 direction = along / length;
+  const Vec3 to = end_is_anchor ? Vec3(end - skip * direction) : end;
+  const LineOfSight sight = line_of_sight(grown_, anchor + skip * direction, to);
+  return sight.clear ? kFreeSpace : sight.blocker.object;
 }
 
 }  // namespace tava

@@ -144,6 +144,10 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
                                        ? plan_detail::TetherLabels::kInitialFacts
                                        : plan_detail::TetherLabels::kFactsPerVoxel * voxel_count);
 
+  if (const std::optional<std::string> problem = labels.start_problem(start_index)) {
+    throw InfeasibleError(*problem);
+  }
+
   // Pops in (cost, component) order, as std::priority_queue over the pair did: ties between
   // equal costs go to the smaller component, so the field does not depend on the heap.
   plan_detail::RadixHeap open;
@@ -311,6 +315,7 @@ double path_cost(const VoxelMap& map, const Vec3& reel, const std::vector<Index3
   plan_detail::TetherLabels labels(map, reel, config);
   std::uint32_t node = 0;
   std::size_t previous_index = geometry.index(voxels.front());
+  if (labels.start_problem(previous_index)) return kUnreached;
   double total =
       costs.locale_cost(previous_index) + costs.traverse_cost(labels.tether_at(0, previous_index));
   int previous_move = kNoMove;

@@ -47,13 +47,22 @@ class Labels {
           static_cast<int>(nodes_[node].contacts) + 1 > config_.contacts.max_contacts) {
         return std::nullopt;
       }
+      if (!keeps_clearance(nodes_[node].point, contact.point, true)) return std::nullopt;
       const std::uint32_t wrapped = intern(contact.point, contact.object, node);
       if (!sees(wrapped, to)) return std::nullopt;
       node = wrapped;
     }
     tether = tether_at(node, to);
     if (tether.length > config_.contacts.max_tether_length) return std::nullopt;
+    if (!keeps_clearance(nodes_[node].point, target, false)) return std::nullopt;
     return node;
+  }
+
+  // Whether a path may start at `voxel` with the reel's straight tether.
+  bool may_start(std::size_t voxel) {
+    if (!config_.traverse_aware) return true;
+    return sees(0, voxel) && tether_at(0, voxel).length <= config_.contacts.max_tether_length &&
+           keeps_clearance(nodes_[0].point, center(voxel), false);
   }
 
   TetherState tether_at(std::uint32_t node, std::size_t voxel) const {
@@ -85,6 +94,10 @@ class Labels {
                                                     center(voxel), config_.contacts.relax_margin);
     relax_.emplace(key(node, voxel), relaxed);
     return relaxed;
+  }
+  bool keeps_clearance(const Vec3& anchor, const Vec3& end, bool end_is_anchor) const {
+    return config_.contacts.clearance == nullptr ||
+           config_.contacts.clearance->violated_by(anchor, end, end_is_anchor) == kFreeSpace;
   }
   std::uint32_t intern(const Vec3& point, ObjectId object, std::uint32_t below) {
     const std::array<std::int64_t, 4> rounded = {below, std::llround(point.x() * 1e4),
@@ -142,6 +155,9 @@ ReferenceField reference_risk_field(const VoxelMap& map, const InflatedMask& fre
   const double start_cost =
       locale[start_index] + costs.traverse_cost(labels.tether_at(0, start_index));
   if (!(start_cost <= max_cost)) throw InfeasibleError("the start itself is too risky");
+  if (!labels.may_start(start_index)) {
+    throw InfeasibleError("the reel's straight tether does not reach the start");
+  }
   cost[start_component] = start_cost;
   open.emplace(start_cost, start_component);
   while (!open.empty()) {

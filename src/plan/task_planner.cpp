@@ -23,6 +23,28 @@ std::vector<Vec3> positions_of(const std::vector<FieldState>& path) {
   return positions;
 }
 
+// The tether of one waypoint, segment by segment (reel, contacts, UAV): through free space on
+// the real map, and keeping the clearance from objects that forbid contact.
+void validate_tether(const PlanningWorld& world, const PlannedWaypoint& waypoint, std::size_t n) {
+  for (std::size_t c = 0; c < waypoint.stack.size(); ++c) {
+    const Vec3& from = waypoint.stack[c].point;
+    const bool last = c + 1 == waypoint.stack.size();
+    const Vec3& to = last ? waypoint.position : waypoint.stack[c + 1].point;
+    if (const LineOfSight sight = line_of_sight(world.map, from, to); !sight) {
+      throw InfeasibleError(fmt::format("waypoint {}: the tether passes through '{}'", n,
+                                        world.map.object(sight.blocker.object).name));
+    }
+    if (world.tether_clearance == nullptr) continue;
+    if (const ObjectId object = world.tether_clearance->violated_by(from, to, !last);
+        object != kFreeSpace) {
+      throw InfeasibleError(fmt::format(
+          "waypoint {}: the tether passes within {} m of '{}', which does not allow tether "
+          "contact",
+          n, world.tether_clearance->margin(), world.map.object(object).name));
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<RiskState> risk_states_of(const PlanningWorld& world, const ContactPlan& plan) {
@@ -73,6 +95,7 @@ void validate_plan(const PlanningWorld& world, const ContactPlan& plan) {
                         n, world.map.object(contact.object).name));
       }
     }
+    validate_tether(world, waypoint, n);
   }
 }
 
@@ -87,6 +110,7 @@ TaskPlan plan_task(const PlanningWorld& world, const RiskModel& model, const Vec
                     world.state_exposure, exposure));
   }
   RiskSearchConfig search = config.search;
+  if (search.contacts.clearance == nullptr) search.contacts.clearance = world.tether_clearance;
   search.contacts.max_tether_length =
       std::min(search.contacts.max_tether_length, world.max_tether_length);
   const RiskStepCosts costs(model, world.distance, world.visibility, world.uav_radius);

@@ -1,11 +1,14 @@
 #include "tether_label.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
+#include "tava/core/point_text.hpp"
 #include "tava/core/tether_coordinates.hpp"
 #include "tava/map/ray_cast.hpp"
 
@@ -109,6 +112,11 @@ std::optional<std::uint32_t> TetherLabels::wrap(std::uint32_t node, std::size_t 
       static_cast<int>(nodes_[node].contacts) + 1 > config_.contacts.max_contacts) {
     return std::nullopt;
   }
+  if (config_.contacts.clearance != nullptr &&
+      config_.contacts.clearance->violated_by(nodes_[node].point, contact.point, true) !=
+          kFreeSpace) {
+    return std::nullopt;
+  }
   const std::uint32_t wrapped = intern(contact.point, contact.object, node);
   if (!sees(wrapped, to)) return std::nullopt;  // a second wrap within one step
   return wrapped;
@@ -129,14 +137,48 @@ std::optional<std::uint32_t> TetherLabels::step(std::uint32_t node, std::size_t 
     node = *wrapped;
   }
   tether = tether_at(node, to);
-  if (tether.length > config_.contacts.max_tether_length) return std::nullopt;
+  if (!tether_allowed(node, to, tether)) return std::nullopt;
   return node;
+}
+
+std::optional<std::string> TetherLabels::start_problem(std::size_t voxel) const {
+  if (!config_.traverse_aware) return std::nullopt;
+  const Vec3 start = center(voxel);
+  if (const LineOfSight sight = line_of_sight(map_, nodes_[0].point, start); !sight) {
+    return fmt::format(
+        "the reel at {} does not see the start {} ('{}' is in between): plan from a point the "
+        "tether reaches straight from the reel",
+        describe_point(nodes_[0].point), describe_point(start),
+        map_.object(sight.blocker.object).name);
+  }
+  const TetherState tether = tether_at(0, voxel);
+  if (tether.length > config_.contacts.max_tether_length) {
+    return fmt::format("the start {} needs {:.2f} m of tether; the reel holds {:.2f} m",
+                       describe_point(start), tether.length, config_.contacts.max_tether_length);
+  }
+  if (config_.contacts.clearance == nullptr) return std::nullopt;
+  if (const ObjectId object = config_.contacts.clearance->violated_by(nodes_[0].point, start);
+      object != kFreeSpace) {
+    return fmt::format(
+        "the tether from the reel to the start {} passes within {} m of '{}', which does not "
+        "allow tether contact",
+        describe_point(start), config_.contacts.clearance->margin(), map_.object(object).name);
+  }
+  return std::nullopt;
+}
+
+bool TetherLabels::tether_allowed(std::uint32_t node, std::size_t voxel,
+                                  const TetherState& tether) const {
+  if (!config_.traverse_aware) return true;
+  if (tether.length > config_.contacts.max_tether_length) return false;
+  return config_.contacts.clearance == nullptr ||
+         config_.contacts.clearance->violated_by(nodes_[node].point, center(voxel)) == kFreeSpace;
 }
 
 TetherLabels::Outcome TetherLabels::finish(std::uint32_t node, std::size_t voxel,
                                            const StepCostModel& costs) const {
   const TetherState tether = tether_at(node, voxel);
-  if (config_.traverse_aware && tether.length > config_.contacts.max_tether_length) return {};
+  if (!tether_allowed(node, voxel, tether)) return {};
   return {node, costs.traverse_cost(tether)};
 }
 

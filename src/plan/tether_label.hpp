@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "tava/plan/paged_array.hpp"
@@ -47,6 +48,11 @@ class TetherLabels {
   const Outcome& cached_step(std::uint32_t node, std::size_t from, std::size_t to, int move,
                              const StepCostModel& costs);
 
+  // Why a path cannot start at `voxel` with the reel's straight tether (the reel does not see
+  // it, so the tether's contacts there are not known; or that tether is too long or breaks the
+  // planner's clearance), or nothing when it can.
+  std::optional<std::string> start_problem(std::size_t voxel) const;
+
   // The tether at voxel `voxel` with label `node`.
   TetherState tether_at(std::uint32_t node, std::size_t voxel) const;
 
@@ -83,7 +89,9 @@ class TetherLabels {
   std::uint32_t relax_all(std::uint32_t node, std::size_t voxel);
   // Wraps from `node` (which does not see `to`): the new node, or nothing when forbidden.
   std::optional<std::uint32_t> wrap(std::uint32_t node, std::size_t from, std::size_t to);
-  // The outcome of ending a step at `voxel` with `node` (the tether's length check).
+  // Whether the tether ending at `voxel` with `node` is within its length and clearance.
+  bool tether_allowed(std::uint32_t node, std::size_t voxel, const TetherState& tether) const;
+  // The outcome of ending a step at `voxel` with `node` (tether_allowed, then the cost).
   Outcome finish(std::uint32_t node, std::size_t voxel, const StepCostModel& costs) const;
   std::uint32_t intern(const Vec3& point, ObjectId object, std::uint32_t below);
 

@@ -126,6 +126,7 @@ class Planner {
             "waypoint {}: the tether would wrap '{}' at {}, which does not allow tether contact",
             index, object_name(map_, contact.object), describe_point(contact.point)));
       }
+      check_clearance(index, stack_.active().point, contact.point, true);
       stack_.push(contact.point, contact.object);
       plan_.events.push_back({ContactEvent::Kind::kPush, index, contact.point, contact.object,
                               stack_.contact_count()});
@@ -140,6 +141,7 @@ class Planner {
     planned.stack = stack_.entries();
     planned.static_length = stack_.static_length();
     planned.effective_length = (waypoint - stack_.active().point).norm();
+    check_clearance(index, stack_.active().point, waypoint, false);
     const double total = planned.static_length + planned.effective_length;
     if (total > config_.max_tether_length) {
       throw InfeasibleError(fmt::format(
@@ -149,6 +151,18 @@ class Planner {
           config_.max_tether_length));
     }
     plan_.waypoints.push_back(std::move(planned));
+  }
+
+  // The planner's margin (ContactPlannerConfig::clearance) on one tether segment.
+  void check_clearance(std::size_t index, const Vec3& anchor, const Vec3& end,
+                       bool end_is_anchor) const {
+    if (config_.clearance == nullptr) return;
+    const ObjectId object = config_.clearance->violated_by(anchor, end, end_is_anchor);
+    if (object == kFreeSpace) return;
+    throw InfeasibleError(fmt::format(
+        "waypoint {}: the tether from {} passes within {} m of '{}', which does not allow "
+        "tether contact",
+        index, describe_point(anchor), config_.clearance->margin(), object_name(map_, object)));
   }
 
   const VoxelMap& map_;

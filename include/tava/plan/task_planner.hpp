@@ -8,6 +8,7 @@
 
 #include "tava/map/inflation.hpp"
 #include "tava/map/scalar_field.hpp"
+#include "tava/map/tether_margin.hpp"
 #include "tava/plan/risk_search.hpp"
 #include "tava/plan/viewpoint_selection.hpp"
 #include "tava/risk/risk_evaluator.hpp"
@@ -17,7 +18,7 @@ namespace tava {
 
 // The map and its fields, computed once per scenario.
 struct PlanningWorld {
-  const VoxelMap& map;            // the original map (tether contacts)
+  const VoxelMap& map;            // the original map: the tether wraps and releases on it
   const InflatedMask& free;       // the map inflated by the UAV's radius (where it may fly)
   const ScalarField& distance;    // distance field (clearance)
   const ScalarField& visibility;  // visibility field (mean isovist length)
@@ -27,6 +28,9 @@ struct PlanningWorld {
   // RiskState::exposure of every state: the grid's resolution over the risk model's
   // calibration step (RiskModel::exposure_for_step); plan_task refuses a mismatch.
   double state_exposure = 1.0;
+  // The clearance planned tethers keep from objects that forbid contact (uav.tether_margin);
+  // nullptr: none. It only rejects tethers, never changes where they wrap.
+  const TetherClearance* tether_clearance = nullptr;
 };
 
 struct TaskPlannerConfig {
@@ -58,9 +62,10 @@ TaskPlan plan_task(const PlanningWorld& world, const RiskModel& model, const Vec
 // fields, the tether from each waypoint's contact stack.
 std::vector<RiskState> risk_states_of(const PlanningWorld& world, const ContactPlan& plan);
 
-// The safety rules of a plan (design §5): every waypoint inside the map and free for the UAV's
-// radius, every segment clear of the inflated obstacles, the tether within its length and in
-// contact only with objects that allow it. Throws InfeasibleError naming the first breach.
+// The safety rules of a plan: every waypoint inside the map and free for the UAV's radius,
+// every segment clear of the inflated obstacles, the tether within its length, each of its
+// segments clear of the map's obstacles and of the tether clearance, and in contact only with
+// objects that allow it. Throws InfeasibleError naming the first breach.
 void validate_plan(const PlanningWorld& world, const ContactPlan& plan);
 
 }  // namespace tava

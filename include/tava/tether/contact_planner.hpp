@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tava/core/types.hpp"
+#include "tava/map/tether_margin.hpp"
 #include "tava/map/voxel_map.hpp"
 #include "tava/tether/contact_stack.hpp"
 
@@ -24,6 +25,9 @@ struct ContactPlannerConfig {
   int max_contacts = 8;           // a path that needs more contacts is infeasible
   double max_tether_length = std::numeric_limits<double>::infinity();  // reel's tether, m
   double relax_margin = 0.01;  // obstacle_in_triangle's margin when testing a relaxation, m
+  // Planned tethers keep this clearance from objects that forbid contact (a path whose tether
+  // would not is infeasible); nullptr: none, the physical rule alone (`tava risk eval`).
+  const TetherClearance* clearance = nullptr;
 };
 
 struct ContactEvent {
@@ -64,7 +68,8 @@ std::vector<PlannedWaypoint> waypoints_with_stack(const ContactStack& stack,
 // when the tether would exceed max_tether_length; std::invalid_argument on fewer than one
 // waypoint, non-finite coordinates, a reel or waypoint inside an occupied voxel, or a first
 // waypoint the reel does not see (the UAV takes off from the reel straight to waypoint 0, so
-// the tether starts straight).
+// the tether starts straight). With config.clearance, InfeasibleError also when a tether
+// segment would pass an object that forbids contact within its margin.
 ContactPlan plan_contacts(const VoxelMap& map, const Vec3& reel, const std::vector<Vec3>& path,
                           const ContactPlannerConfig& config = {});
 
