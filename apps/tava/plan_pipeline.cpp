@@ -73,7 +73,15 @@ TaskViews PlanningSetup::manual_view(const TaskSpec& task, const Vec3& viewpoint
   ViewpointCandidate candidate;
   candidate.voxel = *voxel;
   candidate.position = geometry.center(*voxel);
-  candidate.reward = views.quality.reward.at(*voxel);
+  // The candidates carry the exact (double) reward of every voxel that has one, the reward
+  // field only its float rounding: a manual view of a candidate's voxel gets the reward a
+  // plan by utility gives it. Every other voxel's reward is 0, in the field as here.
+  for (const ViewpointCandidate& rewarded : views.quality.candidates) {
+    if (rewarded.voxel == *voxel) {
+      candidate.reward = rewarded.reward;
+      break;
+    }
+  }
   candidate.viewpoint_id = "manual";
   candidate.distance_to_task = (candidate.position - task.point).norm();
   views.quality.candidates = {candidate};
