@@ -62,7 +62,7 @@ void write_text(const std::string& text, const std::string& out_path) {
   std::ofstream out(out_path, std::ios::trunc | std::ios::binary);
   out << text;
   if (!out) {
-    throw std::runtime_error(out_path + ": cannot write");
+    throw UsageError(out_path + ": cannot write");
   }
 }
 

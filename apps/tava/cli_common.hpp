@@ -59,7 +59,8 @@ const std::map<std::string, FieldName>& field_names();
 // `elapsed_ms` receives the time it took.
 ScalarField compute_field(FieldName field, const LoadedMap& loaded, double& elapsed_ms);
 
-// Writes `text` to `out_path`, or to stdout when the path is empty; throws when it cannot.
+// Writes `text` to `out_path`, or to stdout when the path is empty; UsageError (exit 2) when it
+// cannot: the command line named a file that cannot be written.
 void write_text(const std::string& text, const std::string& out_path);
 
 // A point or vector as a JSON array [x, y, z].

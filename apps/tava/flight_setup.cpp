@@ -6,7 +6,6 @@
 #include <cmath>
 #include <map>
 #include <optional>
-#include <stdexcept>
 #include <string>
 
 namespace tava::cli {
@@ -124,7 +123,7 @@ FlightTrace::FlightTrace(const std::string& path) {
   }
   file_.open(path, std::ios::trunc);
   if (!file_) {
-    throw std::runtime_error(path + ": cannot write");
+    throw UsageError(path + ": cannot write");
   }
   file_ << "time_s,true_x,true_y,true_z,estimate_x,estimate_y,estimate_z,waypoint,"
            "planned_contacts,wrapped_contacts,sim_contacts\n";

@@ -76,7 +76,7 @@ class ClearanceRecord {
 // The per-tick trace CSV (docs/formats.md, "tava fly"); closed when `path` is empty.
 class FlightTrace {
  public:
-  // Throws std::runtime_error naming the file when it cannot be written.
+  // Throws UsageError (exit 2) naming the file when it cannot be written.
   explicit FlightTrace(const std::string& path);
   void add(const Telemetry& telemetry, const FollowerStatus& status, const TetheredUavSim& sim);
 

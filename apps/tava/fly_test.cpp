@@ -42,6 +42,27 @@ TEST_F(CliTest, FlyEstimatesTheTensionAndLocalizesWithIt) {
   EXPECT_GT(half["hold"]["localization_error_m"].get<double>(), 0.1);
 }
 
+// One waypoint: the UAV flies there from the take-off and holds. The path has no leg, so the
+// on-path figures are empty and the hold tells where it stayed.
+TEST_F(CliTest, FlyHoldsAtASingleWaypoint) {
+  const std::string path = (work_ / "hold.txt").string();
+  std::ofstream(path) << "# hold here\n2.12 -2.12 1.65\n";
+  const CommandResult result =
+      tava("fly --scenario " + kLab + " --path " + path + " --hold 6 --settle 3 --seed 2");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const nlohmann::json json = nlohmann::json::parse(result.out);
+  EXPECT_TRUE(json["completed"].get<bool>()) << json["reason"];
+  EXPECT_EQ(json["waypoints"], 1);
+  EXPECT_EQ(json["waypoints_reached"], 1);
+  EXPECT_EQ(json["duration_s"].get<double>(), 0.0);
+  EXPECT_EQ(json["cross_track_error_m"]["max"].get<double>(), 0.0);
+  EXPECT_EQ(json["collisions"], 0);
+  EXPECT_EQ(json["contacts"]["planned_max"], 0);
+  ASSERT_TRUE(json["hold"].is_object());
+  EXPECT_NEAR(json["hold"]["duration_s"].get<double>(), 3.0, 0.1);
+  EXPECT_LT(json["hold"]["position_error_m"].get<double>(), 0.2);
+}
+
 TEST_F(CliTest, FlyReportsTheFlightAgainstGroundTruth) {
   const std::string trace = (work_ / "trace.csv").string();
   const CommandResult result =
@@ -93,10 +114,10 @@ TEST_F(CliTest, FlyTwoContactPathWithoutCollision) {
 }
 
 TEST_F(CliTest, FlyRejectsBadPathsAndOptions) {
-  const std::string short_path = write("short.txt", "0 0 1.5\n").string();
-  CommandResult result = tava("fly --scenario " + kLab + " --path " + short_path);
+  const std::string empty = write("empty.txt", "# no waypoint\n").string();
+  CommandResult result = tava("fly --scenario " + kLab + " --path " + empty);
   EXPECT_EQ(result.exit_code, 3);
-  EXPECT_NE(result.err.find("short.txt"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("empty.txt: no waypoints"), std::string::npos) << result.err;
   const std::string words = write("words.txt", "0 0 1.5\n1 one 1.5\n").string();
   result = tava("fly --scenario " + kLab + " --path " + words);
   EXPECT_EQ(result.exit_code, 3);

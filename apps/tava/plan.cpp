@@ -1,6 +1,7 @@
-// `tava plan --scenario S --task T [--start x,y,z] --out plan.json`: the viewpoint of best
-// utility (reward / risk) for a task, the minimum-risk path there with its tether contacts,
-// the risk breakdown, the alternatives considered, and timings.
+// `tava plan --scenario S --task T [--start x,y,z] --out plan.json [--path-out P.txt]`: the
+// viewpoint of best utility (reward / risk) for a task, the minimum-risk path there with its
+// tether contacts, the risk breakdown, the alternatives considered, and timings; the path also
+// as a path file, for `tava fly`, `tava tether contacts` and `tava risk eval`.
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
@@ -11,6 +12,7 @@
 #include "plan_pipeline.hpp"
 #include "task_views.hpp"
 #include "tava/core/angles.hpp"
+#include "tava/io/path_file.hpp"
 
 namespace tava::cli {
 namespace {
@@ -19,12 +21,30 @@ struct PlanOptions {
   std::string scenario;
   std::string task;
   std::string out;
+  std::string path_out;  // empty: no path file
   std::vector<double> start;
   std::vector<double> viewpoint;  // empty: choose among the quality map's candidates
   std::size_t alternatives = 4;
   double discount = -1.0;
   bool baselines = false;
 };
+
+// The plan's waypoints (the JSON's "path" positions) as a path file, with a header saying
+// what they are.
+std::string path_file_text(const LoadedMap& loaded, const TaskSpec& task, const TaskPlan& plan) {
+  std::vector<Vec3> waypoints;
+  waypoints.reserve(plan.contacts.waypoints.size());
+  for (const PlannedWaypoint& waypoint : plan.contacts.waypoints) {
+    waypoints.push_back(waypoint.position);
+  }
+  const Vec3& view = plan.best.candidate.position;
+  return format_path(
+      waypoints,
+      {fmt::format("tava plan: scenario '{}', task '{}'", loaded.scenario.name, task.name),
+       fmt::format("viewpoint ({:.3f}, {:.3f}, {:.3f}) ({}), reward {}, risk {}, {} waypoint{}",
+                   view.x(), view.y(), view.z(), plan.best.candidate.viewpoint_id, plan.best.reward,
+                   plan.breakdown.risk, waypoints.size(), waypoints.size() == 1 ? "" : "s")});
+}
 
 int run_plan(const PlanOptions& options) {
   const auto clock = std::chrono::steady_clock::now();
@@ -49,6 +69,10 @@ int run_plan(const PlanOptions& options) {
     result["baselines"] = baselines_json(plan, plan_baselines(setup, plan, config.search));
   }
   result["timings_ms"]["total"] = milliseconds_since(clock);
+  // The path file first: when it cannot be written, nothing else is.
+  if (!options.path_out.empty()) {
+    write_text(path_file_text(loaded, task, plan), options.path_out);
+  }
   write_json(result, options.out);
   spdlog::info(
       "{}: viewpoint ({:.2f}, {:.2f}, {:.2f}) reward {:.3f}, risk {:.3f}, utility "
@@ -69,6 +93,8 @@ void add_plan(CLI::App& app, CommandList& commands) {
   command->add_option("--scenario", options->scenario, "scenario file (YAML)")->required();
   command->add_option("--task", options->task, "task name (the scenario's tasks)")->required();
   command->add_option("--out", options->out, "plan (JSON); stdout when omitted");
+  command->add_option("--path-out", options->path_out,
+                      "also write the path's waypoints as a path file (one 'x y z' per line)");
   command
       ->add_option("--start", options->start,
                    "where the UAV is, x,y,z in metres (default: the hover point above the "

@@ -104,6 +104,25 @@ TEST_F(RiskEvalTest, AShorterPrefixIsNoRiskier) {
             nlohmann::json::parse(whole.out)["risk"].get<double>());
 }
 
+// A path of one waypoint is one state: the UAV holds there. Its risk is that of the first state
+// of any path from there (Eq 3.7 on a prefix of one).
+TEST_F(RiskEvalTest, OneWaypointIsOneState) {
+  const CommandResult whole = eval(kAroundThePillar);
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  const CommandResult single = eval("# hold\n0.6 1.5 1.0\n");
+  ASSERT_EQ(single.exit_code, 0) << single.err;
+  const nlohmann::json json = nlohmann::json::parse(single.out);
+  ASSERT_EQ(json["states"].size(), 1U);
+  const nlohmann::json& state = json["states"][0];
+  EXPECT_EQ(state["line"], 2);
+  EXPECT_EQ(state["contact_count"], 0);
+  EXPECT_GT(json["risk"].get<double>(), 0.0);
+  EXPECT_EQ(json["risk"].get<double>(), state["state_risk"].get<double>());
+  EXPECT_EQ(json["risk"].get<double>(),
+            nlohmann::json::parse(whole.out)["states"][0]["state_risk"].get<double>());
+  EXPECT_TRUE(json["contacts"]["events"].empty());
+}
+
 TEST_F(RiskEvalTest, APathThroughAnObstacleIsRefused) {
   const CommandResult result = eval("0.6 1.5 1.0\n1.2 1.5 1.0\n2.8 1.5 1.0\n");
   EXPECT_EQ(result.exit_code, 3);
@@ -124,9 +143,9 @@ TEST_F(RiskEvalTest, BadFilesGiveTheLineAndExitCode3) {
   CommandResult result = eval("0.6 1.5 1.0\n1.2 one 1.0\n");
   EXPECT_EQ(result.exit_code, 3);
   EXPECT_TRUE(contains(result.err, "path.txt:2")) << result.err;
-  result = eval("0.6 1.5 1.0\n");
+  result = eval("# nothing to fly\n");
   EXPECT_EQ(result.exit_code, 3);
-  EXPECT_TRUE(contains(result.err, "path.txt")) << result.err;
+  EXPECT_TRUE(contains(result.err, "path.txt: no waypoints")) << result.err;
   result = tava("risk eval --scenario " + (work_ / "missing.yaml").string() + " --path " +
                 write("path.txt", kAroundThePillar).string());
   EXPECT_EQ(result.exit_code, 3);

@@ -1,6 +1,7 @@
 // `tava tether contacts`: the contact plans of the shipped iros-column paths, and the errors.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -125,6 +126,28 @@ TEST_F(TetherContactsTest, WritesToStdoutWithoutOut) {
   EXPECT_TRUE(contains(result.err, "2 formed")) << result.err;
 }
 
+// One waypoint: the UAV takes off to it and holds, on the reel's straight tether (the reel
+// sees waypoint 0).
+TEST_F(TetherContactsTest, OneWaypointHangsOnTheStraightTether) {
+  const CommandResult result = tava("tether contacts --scenario " + kColumn + " --path " +
+                                    write("hold.txt", "# hold here\n0.8 1.65 1.0\n").string());
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const nlohmann::json json = nlohmann::json::parse(result.out);
+  expect_well_formed(json);
+  EXPECT_EQ(json["waypoint_count"], 1);
+  ASSERT_EQ(json["waypoints"].size(), 1U);
+  const nlohmann::json& waypoint = json["waypoints"][0];
+  EXPECT_EQ(waypoint["line"], 2);
+  EXPECT_TRUE(waypoint["contacts"].empty());
+  EXPECT_EQ(waypoint["static_length"].get<double>(), 0.0);
+  // Reel (0.33, 1.65, 0.15) to the waypoint, straight.
+  EXPECT_NEAR(waypoint["effective_length"].get<double>(), std::hypot(0.8 - 0.33, 1.0 - 0.15),
+              1e-12);
+  EXPECT_TRUE(json["events"].empty());
+  EXPECT_EQ(json["max_contacts"], 0);
+  EXPECT_EQ(json["longest_tether"]["waypoint"], 0);
+}
+
 TEST_F(TetherContactsTest, BadPathFilesExitWithThreeAndTheirLine) {
   const auto run = [&](const std::string& text) {
     const auto path = write("path.txt", text);
@@ -135,8 +158,8 @@ TEST_F(TetherContactsTest, BadPathFilesExitWithThreeAndTheirLine) {
     const char* message;
   } cases[] = {
       {"0.8 1.65 1.0\n1.0 0.8 abc\n", "path.txt:2: z: not a number: 'abc'"},
-      {"# one\n0.8 1.65 1.0\n", "path.txt:2: a path needs at least 2 waypoints"},
       {"", "path.txt: no waypoints"},
+      {"# only a comment\n\n", "path.txt: no waypoints"},
       {"0.8 1.65 1.0\n1.0 0.8 1.1 0.01\n", "path.txt:2: a waypoint is three numbers"},
       // In the shaft, and too close to it.
       {"0.8 1.65 1.0\n1.65 1.65 1.0\n", "path.txt:2: waypoint (1.650, 1.650, 1.000) is within"},

@@ -1,5 +1,7 @@
 #include "tava/io/path_file.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <optional>
 #include <string_view>
@@ -15,7 +17,6 @@ namespace {
 constexpr char kCommentMarker = '#';
 constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
 constexpr std::size_t kValuesPerWaypoint = 3;  // x y z
-constexpr std::size_t kMinWaypoints = 2;       // a path goes somewhere
 constexpr const char* kAxisNames[kValuesPerWaypoint] = {"x", "y", "z"};
 
 // The line without its comment: a '#' starts one anywhere on a line.
@@ -59,15 +60,33 @@ PathFile parse_path(const std::string& text, const std::string& source) {
     path.waypoints.push_back(waypoint);
     path.lines.push_back(line->number);
   }
+  // One waypoint is a path too: the UAV flies there from the reel and holds.
   if (path.waypoints.empty()) {
     throw InputError(source, "no waypoints (a path file holds one 'x y z' line per waypoint)");
   }
-  if (path.waypoints.size() < kMinWaypoints) {
-    throw InputError(
-        source, path.lines.back(),
-        "a path needs at least " + std::to_string(kMinWaypoints) + " waypoints, the file has 1");
-  }
   return path;
+}
+
+std::string format_path(const std::vector<Vec3>& waypoints,
+                        const std::vector<std::string>& comments) {
+  std::string text;
+  for (const std::string& comment : comments) {
+    // Every line of a comment gets its marker, so no comment text is ever read as a waypoint.
+    std::size_t begin = 0;
+    while (true) {
+      const std::size_t end = comment.find('\n', begin);
+      const std::string_view line = std::string_view(comment).substr(
+          begin, end == std::string::npos ? std::string::npos : end - begin);
+      text += line.empty() ? "#\n" : fmt::format("# {}\n", line);
+      if (end == std::string::npos) break;
+      begin = end + 1;
+    }
+  }
+  for (const Vec3& waypoint : waypoints) {
+    // fmt's "{}" is the shortest decimal that reads back as the same double.
+    text += fmt::format("{} {} {}\n", waypoint.x(), waypoint.y(), waypoint.z());
+  }
+  return text;
 }
 
 PathFile read_path(const std::string& path) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -79,10 +80,46 @@ TEST(PathFile, RefusesWhatIsNotThreeFiniteNumbers) {
   EXPECT_TRUE(contains(error_of(with_nul), "p.txt:2: NUL byte"));
 }
 
-TEST(PathFile, NeedsTwoWaypoints) {
+TEST(PathFile, NeedsAWaypointAndTakesOne) {
   EXPECT_TRUE(contains(error_of(""), "p.txt: no waypoints"));
   EXPECT_TRUE(contains(error_of("# only\n\n  \n"), "p.txt: no waypoints"));
-  EXPECT_TRUE(contains(error_of("\n1 2 3\n"), "p.txt:2: a path needs at least 2 waypoints"));
+  // One waypoint is a path: the UAV flies there from the reel and holds.
+  const PathFile single = parse_path("# hold here\n\n1 2 3 # the view\n", "p.txt");
+  ASSERT_EQ(single.waypoints.size(), 1U);
+  EXPECT_EQ(single.waypoints[0], Vec3(1.0, 2.0, 3.0));
+  EXPECT_EQ(single.lines, (std::vector<int>{3}));
+}
+
+TEST(PathFile, FormattedPathsReadBackExactly) {
+  Rng rng = make_rng(11);
+  std::uniform_real_distribution<double> coordinate(-100.0, 100.0);
+  std::uniform_int_distribution<int> exponent(-300, 300);
+  std::vector<Vec3> written;
+  for (int n = 0; n < 200; ++n) {
+    written.emplace_back(coordinate(rng), coordinate(rng), coordinate(rng));
+  }
+  // Values whose shortest form needs an exponent, a sign or no digits after the point.
+  for (int n = 0; n < 50; ++n) {
+    written.emplace_back(std::ldexp(coordinate(rng), exponent(rng)), -0.0, 1e21);
+  }
+  written.emplace_back(0.1 + 0.2, 5e-324, -1.7976931348623157e308);
+  const std::string text = format_path(written, {"from a test", "", "two\nlines # with a mark"});
+  EXPECT_TRUE(text.starts_with("# from a test\n#\n# two\n# lines # with a mark\n"))
+      << text.substr(0, 200);
+  const PathFile read = parse_path(text, "p.txt");
+  ASSERT_EQ(read.waypoints.size(), written.size());
+  for (std::size_t n = 0; n < written.size(); ++n) {
+    for (int axis = 0; axis < 3; ++axis) {
+      // Bit for bit: the sign of -0 too.
+      EXPECT_EQ(std::signbit(read.waypoints[n][axis]), std::signbit(written[n][axis])) << n;
+      EXPECT_EQ(read.waypoints[n][axis], written[n][axis]) << n;
+    }
+  }
+  EXPECT_EQ(read.lines.front(), 5);
+  // One waypoint, no comment.
+  EXPECT_EQ(parse_path(format_path({Vec3(3.35, 1.95, 1.05)}), "p.txt").waypoints,
+            (std::vector<Vec3>{Vec3(3.35, 1.95, 1.05)}));
+  EXPECT_EQ(format_path({Vec3(3.35, 1.95, 1.05)}), "3.35 1.95 1.05\n");
 }
 
 TEST(PathFile, EveryPrefixParsesOrFailsCleanly) {
@@ -90,7 +127,7 @@ TEST(PathFile, EveryPrefixParsesOrFailsCleanly) {
   for (std::size_t size = 0; size <= text.size(); ++size) {
     try {
       const PathFile path = parse_path(text.substr(0, size), "p.txt");
-      EXPECT_GE(path.waypoints.size(), 2U);
+      EXPECT_GE(path.waypoints.size(), 1U);
       EXPECT_EQ(path.lines.size(), path.waypoints.size());
     } catch (const InputError&) {
     }
