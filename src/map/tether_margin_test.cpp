@@ -96,5 +96,36 @@ TEST(TetherMargin, GrowsForbiddenObjectsOnlyAndKeepsTheRest) {
                std::invalid_argument);
 }
 
+
+// The clearance test on tether segments: what forbids contact counts within the margin, what
+// allows it does not, and the first margin (plus a voxel's diagonal) from an anchor is free.
+TEST(TetherClearance, RejectsSegmentsNearForbiddenObjectsOnly) {
+  const GridGeometry grid{Vec3::Zero(), 0.1, Index3(40, 20, 20)};
+  VoxelMap map(grid);
+  const ObjectId desk = map.add_object({"desk", {0, 0, 0}, false});
+  const ObjectId column = map.add_object({"column", {0, 0, 0}, true});
+  for (int i = 18; i < 22; ++i) map.set(Index3(i, 10, 5), desk);  // x 1.8-2.2, y 1.0-1.1
+  for (int k = 0; k < 20; ++k) map.set(Index3(30, 10, k), column);
+  const TetherClearance clearance(map, 0.2);
+  EXPECT_DOUBLE_EQ(clearance.anchor_skip(), 0.2 + std::sqrt(3.0) * 0.1);
+  // Passing 0.15 m beside the desk (y 1.25, the desk's face at 1.1): too close.
+  EXPECT_EQ(clearance.violated_by(Vec3(0.5, 1.25, 0.55), Vec3(3.5, 1.25, 0.55)), desk);
+  // 0.35 m beside it: clear.
+  EXPECT_EQ(clearance.violated_by(Vec3(0.5, 1.45, 0.55), Vec3(3.5, 1.45, 0.55)), kFreeSpace);
+  // Beside the column, which allows contact, at any distance: clear.
+  EXPECT_EQ(clearance.violated_by(Vec3(3.05, 0.2, 0.55), Vec3(3.05, 1.9, 0.55)), kFreeSpace);
+  // An anchor beside the desk: the first anchor_skip() metres are not checked ...
+  const Vec3 anchor(2.0, 1.2, 0.55);
+  EXPECT_EQ(clearance.violated_by(anchor, Vec3(2.0, 1.9, 0.55)), kFreeSpace);
+  // ... but a far end beside it is, unless it is an anchor too.
+  EXPECT_EQ(clearance.violated_by(Vec3(2.0, 1.9, 0.55), anchor), desk);
+  EXPECT_EQ(clearance.violated_by(Vec3(2.0, 1.9, 0.55), anchor, true), kFreeSpace);
+  // No margin: nothing is rejected.
+  EXPECT_EQ(TetherClearance(map, 0.0).violated_by(Vec3(0.5, 1.15, 0.55), Vec3(3.5, 1.15, 0.55)),
+            kFreeSpace);
+  EXPECT_EQ(TetherClearance().violated_by(Vec3(0.5, 1.15, 0.55), Vec3(3.5, 1.15, 0.55)),
+            kFreeSpace);
+}
+
 }  // namespace
 }  // namespace tava
