@@ -21,6 +21,11 @@ namespace {
 // meets unless that obstacle is thinner than this at the tether.
 constexpr double kSweepStepVoxels = 0.25;
 
+// A free tether's nearest point this close to a face plane of the cube (relative to the cube's
+// size and place) lies on that face: far above the rounding of nearest_segment_box, far below
+// any offset.
+constexpr double kOnFace = 1e-9;
+
 // Whether a point lies in a free voxel (outside the grid is free).
 bool in_free_voxel(const VoxelMap& map, const Vec3& point) {
   const std::optional<Index3> voxel = map.geometry().voxel_containing(point);
@@ -28,18 +33,24 @@ bool in_free_voxel(const VoxelMap& map, const Vec3& point) {
 }
 
 // The contact for a tether grazing the cube [box_min, box_max]: the cube's point nearest the
-// last free tether, moved `offset` out of every face that the tether passed outside of, so it
-// lies in the free voxel the tether passed through. When that point is not free or the anchor
-// does not see it (a concave corner of several voxels), the tether's own point nearest the
-// cube is used instead: it is free because that tether was.
+// last free tether, moved `offset` out of every face that the tether passed outside of or
+// touched, so it lies in free space beside the cube. Touching counts because a line of sight
+// that meets the cube only at an edge, a corner or a max face is clear: the last free tether
+// may pass exactly through the edge it wraps (a sweep sample can land there when the reel and
+// the waypoints lie on voxel faces), and a contact left on that edge would not see past its
+// own cube, so the wrap would find the same contact again and again. When that point is not
+// free or the anchor does not see it (a concave corner of several voxels), the tether's own
+// point nearest the cube is used instead: it is free because that tether was.
 Vec3 place_contact(const VoxelMap& map, const Vec3& anchor,
                    const detail::SegmentBoxNearest& nearest, const Vec3& box_min,
                    const Vec3& box_max, double offset) {
   Vec3 contact = nearest.box_point;
   for (int axis = 0; axis < 3; ++axis) {
-    if (nearest.segment_point[axis] < box_min[axis]) {
+    const double hair = kOnFace * (box_max[axis] - box_min[axis] + std::abs(box_min[axis]));
+    // Compared with the tether's point, not the box point, which is clamped onto the cube.
+    if (nearest.segment_point[axis] <= box_min[axis] + hair) {
       contact[axis] = box_min[axis] - offset;
-    } else if (nearest.segment_point[axis] > box_max[axis]) {
+    } else if (nearest.segment_point[axis] >= box_max[axis] - hair) {
       contact[axis] = box_max[axis] + offset;
     }
   }

@@ -355,6 +355,195 @@ TEST(GrazingContact, RandomSweepsPlaceContactsNextToTheGrazedObject) {
   EXPECT_GT(contacts, 100);
 }
 
+// The scene of README.md "Using tava on your own map" without its OctoMap: a column
+// [5.8, 6.2] x [3.8, 4.2] x [0, 3] on 0.1 m voxels whose faces lie on voxel faces, and the reel
+// at (0.8, 4, 0.45), on the column's mid plane y = 4 (itself a voxel face).
+struct ReadmeSite {
+  VoxelMap map;
+  Vec3 reel;
+};
+
+const ReadmeSite& readme_site() {
+  static const ReadmeSite site = [] {
+    const Scenario scenario = parse_scenario(R"(name: my-site
+map:
+  bounds: {min: [0, 0, -0.1], max: [12, 8, 4]}
+  resolution: 0.1
+  objects:
+    - {name: floor, ground: {height: 0.0}}
+    - {name: column, box: {center: [6, 4, 1.5], size: [0.4, 0.4, 3.0]}, tether_contact: true}
+ugv: {position: [1, 4, 0], yaw_deg: 0, reel_offset: [-0.2, 0, 0.45]}
+uav: {radius: 0.3, max_tether_length: 12}
+tasks:
+  - {name: open-valve, affordance: manipulability, point: [7, 4, 0.8], heading_deg: 0}
+)",
+                                             "my-site.yaml");
+    return ReadmeSite{build_map(scenario), scenario.ugv.reel_position()};
+  }();
+  return site;
+}
+
+// The column's +y face and its two vertical edges, where the grid has them.
+constexpr double kColumnNear = 5.8;
+constexpr double kColumnFar = 6.2;
+constexpr double kColumnPlusY = 4.2;
+
+// The first leg that loses the reel's view ends straight behind the column on the reel-column
+// line. Its quarter-voxel sweep samples the far end at y = 4.256, where the tether from the
+// reel passes exactly through the near edge (5.8, 4.2): a line of sight that only touches a
+// voxel at an edge is clear, so that is the last free tether.
+const std::vector<Vec3> kBehindTheColumn = {Vec3(0.8, 4.0, 1.0), Vec3(5.0, 4.8, 2.4),
+                                            Vec3(6.0, 5.0, 2.4), Vec3(7.2, 4.8, 2.4),
+                                            Vec3(7.2, 4.0, 1.45)};
+
+TEST(GrazingContact, ATetherThroughAnEdgeGetsItsContactOutsideBothFaces) {
+  const ReadmeSite& site = readme_site();
+  const double offset = 0.002;
+  // The far end where the tether from the reel crosses the near edge exactly, and the blocked
+  // end straight behind the column.
+  const Vec3 through_edge(7.2, 4.256, 1.754);
+  const Vec3 behind(7.2, 4.0, 1.45);
+  ASSERT_TRUE(line_of_sight(site.map, site.reel, through_edge));
+  const double along = (kColumnNear - site.reel.x()) / (through_edge.x() - site.reel.x());
+  ASSERT_NEAR(site.reel.y() + along * (through_edge.y() - site.reel.y()), kColumnPlusY, 1e-12);
+
+  const GrazingContact first =
+      find_grazing_contact(site.map, site.reel, through_edge, behind, 1e-4, offset);
+  EXPECT_EQ(site.map.object(first.object).name, "column");
+  EXPECT_NEAR(first.point.x(), kColumnNear - offset, 1e-9);
+  EXPECT_NEAR(first.point.y(), kColumnPlusY + offset, 1e-9);
+  EXPECT_NEAR(first.point.z(), site.reel.z() + along * (through_edge.z() - site.reel.z()), 1e-3);
+  EXPECT_FALSE(site.map.occupied(*site.map.geometry().voxel_containing(first.point)));
+  EXPECT_TRUE(line_of_sight(site.map, site.reel, first.point));
+  EXPECT_TRUE(line_of_sight(site.map, first.point, first.clear_configuration));
+
+  // From there the tether goes on to the far edge of the same face: the wrap moves on instead
+  // of finding its own contact again.
+  ASSERT_FALSE(line_of_sight(site.map, first.point, behind));
+  const GrazingContact second =
+      find_grazing_contact(site.map, first.point, first.clear_configuration, behind, 1e-4, offset);
+  EXPECT_NEAR(second.point.x(), kColumnFar + offset, 1e-9);
+  EXPECT_NEAR(second.point.y(), kColumnPlusY + offset, 1e-9);
+  EXPECT_TRUE(line_of_sight(site.map, second.point, behind));
+}
+
+TEST(ContactPlanner, ARouteEndingStraightBehindTheColumnWrapsItsTwoEdges) {
+  const ReadmeSite& site = readme_site();
+  for (const std::vector<Vec3>& path : {kBehindTheColumn, polyline(kBehindTheColumn)}) {
+    const ContactPlan plan = plan_contacts(site.map, site.reel, path);
+    ASSERT_EQ(plan.events.size(), 2U);
+    EXPECT_EQ(plan.max_contact_count, 2U);
+    const PlannedWaypoint& last = plan.waypoints.back();
+    ASSERT_EQ(last.contact_count(), 2U);
+    EXPECT_NEAR(last.stack[1].point.x(), kColumnNear - 0.002, 1e-9);
+    EXPECT_NEAR(last.stack[2].point.x(), kColumnFar + 0.002, 1e-9);
+    for (std::size_t n = 1; n < last.stack.size(); ++n) {
+      EXPECT_NEAR(last.stack[n].point.y(), kColumnPlusY + 0.002, 1e-9);
+      EXPECT_TRUE(line_of_sight(site.map, last.stack[n - 1].point, last.stack[n].point));
+    }
+    EXPECT_TRUE(line_of_sight(site.map, last.active().point, last.position));
+  }
+}
+
+// Collinear and coplanar set-ups on the README site: the reel, a waypoint and an edge, a
+// corner, a face plane or a voxel face in line. Moving the reel off the alignment, by 1 nm to
+// 5 cm in any direction, changes the most contacts at once by at most one, and the planner
+// never needs more than three here. (A tether that lies in a face plane of the column and is
+// carried over that face's far edge is left out: its two sides differ by two contacts, over
+// both edges or past the face, so no answer on the plane is within one of both.)
+TEST(ContactPlanner, AlignedSetUpsPlanLikeTheirNeighbours) {
+  const ReadmeSite& site = readme_site();
+  const GridGeometry& grid = site.map.geometry();
+  const double plane_y_plus = grid.origin.y() + 42 * grid.resolution;   // the +y face
+  const double plane_y_minus = grid.origin.y() + 38 * grid.resolution;  // the -y face
+  const double plane_top = grid.origin.z() + 31 * grid.resolution;      // the top face
+  const Vec3 reel = site.reel;
+  const Vec3 hover(0.8, 4.0, 1.0);
+  // Where the line from the reel through an edge or corner of the column reaches x = 7.2.
+  const auto behind = [&](const Vec3& corner) {
+    return Vec3(reel + (7.2 - reel.x()) / (corner.x() - reel.x()) * (corner - reel));
+  };
+  const Vec3 behind_near_edge = behind(Vec3(kColumnNear, kColumnPlusY, 1.45));
+  const Vec3 behind_far_edge = behind(Vec3(kColumnFar, kColumnPlusY, 1.45));
+  const Vec3 behind_top_corner = behind(Vec3(kColumnNear, kColumnPlusY, 3.0));
+  struct SetUp {
+    const char* name;
+    Vec3 reel;
+    std::vector<Vec3> corners;
+  };
+  const SetUp set_ups[] = {
+      {"behind on the reel-column line", reel, kBehindTheColumn},
+      {"behind on the line, from high to low",
+       reel,
+       {hover, Vec3(5, 5, 3.3), Vec3(6, 5.2, 3.3), Vec3(7.2, 5, 3.3), Vec3(7.2, 4.0, 0.35)}},
+      {"behind on the line, round the -y side",
+       reel,
+       {hover, Vec3(5, 3.2, 2.4), Vec3(6, 3.0, 2.4), Vec3(7.2, 3.2, 2.4), Vec3(7.2, 4.0, 1.45)}},
+      {"behind the near edge",
+       reel,
+       {hover, Vec3(5, 5, 1.45), Vec3(7.2, 5, 1.45), behind_near_edge, Vec3(7.2, 4.0, 1.45)}},
+      {"behind the far edge",
+       reel,
+       {hover, Vec3(5, 5, 1.45), Vec3(7.2, 5, 1.45), behind_far_edge, Vec3(7.2, 4.0, 1.45)}},
+      {"behind the top corner",
+       reel,
+       {hover, Vec3(5, 5, 3.5), Vec3(7.2, 5, 3.5), behind_top_corner, Vec3(7.2, 4.0, 3.0)}},
+      {"along the +y face plane",
+       Vec3(0.8, plane_y_plus, 0.45),
+       {Vec3(0.8, plane_y_plus, 1.0), Vec3(5, 5, 1.45), Vec3(7.2, 5, 1.45),
+        Vec3(7.2, plane_y_plus, 1.45), Vec3(9, plane_y_plus, 1.45)}},
+      {"along the -y face plane",
+       Vec3(0.8, plane_y_minus, 0.45),
+       {Vec3(0.8, plane_y_minus, 1.0), Vec3(5, 3, 1.45), Vec3(7.2, 3, 1.45),
+        Vec3(7.2, plane_y_minus, 1.45), Vec3(9, plane_y_minus, 1.45)}},
+      {"over the top on the mid plane",
+       reel,
+       {hover, Vec3(5, 4.0, 3.5), Vec3(7.2, 4.0, 3.5), Vec3(7.2, 4.0, 1.45)}},
+      {"up and down straight behind",
+       reel,
+       {hover, Vec3(5, 5, 1.45), Vec3(7.2, 5, 1.45), Vec3(7.2, 4.0, 1.45), Vec3(7.2, 4.0, 3.5),
+        Vec3(7.2, 4.0, 0.5)}},
+      {"the reel at the top face's height",
+       Vec3(0.8, 4.0, plane_top),
+       {Vec3(0.8, 4.0, 3.5), Vec3(5, 5, plane_top), Vec3(7.2, 5, plane_top),
+        Vec3(7.2, 4.0, plane_top), Vec3(7.2, 4.0, 2.0)}},
+  };
+  Rng rng = make_rng(20240611);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const double log_low = std::log(1e-9);
+  const double log_high = std::log(0.05);
+  ContactPlannerConfig config;
+  config.max_contacts = 100;  // so that a runaway shows as a count
+  const auto most_contacts = [&](const Vec3& from, const std::vector<Vec3>& path) {
+    try {
+      return plan_contacts(site.map, from, path, config).max_contact_count;
+    } catch (const InfeasibleError& error) {
+      ADD_FAILURE() << "reel " << from.transpose() << ": " << error.what();
+      return std::size_t{101};
+    }
+  };
+  for (const SetUp& set_up : set_ups) {
+    for (const std::vector<Vec3>& path : {set_up.corners, polyline(set_up.corners)}) {
+      SCOPED_TRACE(testing::Message() << set_up.name << ", " << path.size() << " waypoints");
+      const std::size_t aligned = most_contacts(set_up.reel, path);
+      EXPECT_LE(aligned, 3U);
+      for (int trial = 0; trial < 36; ++trial) {
+        // Each axis both ways, then random directions.
+        Vec3 direction = Vec3::Unit(trial % 3) * (trial % 6 < 3 ? 1.0 : -1.0);
+        if (trial >= 12) direction = Vec3(normal(rng), normal(rng), normal(rng)).normalized();
+        const double distance = std::exp(log_low + unit(rng) * (log_high - log_low));
+        const Vec3 moved = set_up.reel + distance * direction;
+        const std::size_t count = most_contacts(moved, path);
+        EXPECT_LE(count, 3U) << "reel moved " << distance << " m along " << direction.transpose();
+        EXPECT_LE(std::abs(static_cast<int>(count) - static_cast<int>(aligned)), 1)
+            << "reel moved " << distance << " m along " << direction.transpose() << ": " << count
+            << " contacts, " << aligned << " on the alignment";
+      }
+    }
+  }
+}
+
 TEST(ObstacleInTriangle, IgnoresOnlyWhatLiesWithinTheMarginOfACorner) {
   const IrosColumn& column = iros_column();
   // A contact 2 mm off the shaft's edge, and a triangle that opens away from the shaft.

@@ -77,8 +77,11 @@ bool obstacle_in_triangle(const VoxelMap& map, const Vec3& a, const Vec3& b, con
 
 // Where a tether anchored at `anchor` first touches an obstacle as its far end moves in a
 // straight line from `clear_end` (the anchor sees it) to `blocked_end` (it does not): the
-// grazing point on the obstacle's surface, moved `offset` metres out of the obstacle, and the
-// object touched. `clear_configuration` receives the last free position of the far end.
+// grazing point on the obstacle's surface, moved `offset` metres out of the obstacle across
+// every face of the grazed voxel that the last free tether passes outside of or touches (it
+// touches the voxel when it runs exactly through its edge or corner, which line of sight
+// allows), and the object touched. `clear_configuration` receives the last free position of
+// the far end.
 struct GrazingContact {
   Vec3 point = Vec3::Zero();
   ObjectId object = kFreeSpace;
