@@ -1,5 +1,7 @@
 #include "contact_events.hpp"
 
+#include <fmt/format.h>
+
 #include "cli_common.hpp"
 
 namespace tava::cli {
@@ -20,6 +22,22 @@ nlohmann::json contact_events_json(const VoxelMap& map, const std::vector<int>& 
                       {"depth", event.depth}});
   }
   return events;
+}
+
+std::optional<std::string> failure_message(const ContactPlanAttempt& attempt,
+                                           const std::string& source,
+                                           const std::vector<int>& lines) {
+  if (!attempt.failure) return std::nullopt;
+  return fmt::format("{}:{}: {}", source, lines[attempt.failure->waypoint],
+                     attempt.failure->message);
+}
+
+nlohmann::json failure_json(const ContactPlanAttempt& attempt, const std::string& source,
+                            const std::vector<int>& lines) {
+  if (!attempt.failure) return nullptr;
+  return {{"waypoint", attempt.failure->waypoint},
+          {"line", lines[attempt.failure->waypoint]},
+          {"message", *failure_message(attempt, source, lines)}};
 }
 
 }  // namespace tava::cli

@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <optional>
 #include <string>
 
 #include "cli_common.hpp"
@@ -74,12 +75,9 @@ int run_risk_eval(const RiskEvalOptions& options) {
   ContactPlannerConfig config;
   config.max_contacts = options.max_contacts;
   config.max_tether_length = loaded.scenario.uav.max_tether_length;
-  ContactPlan plan;
-  try {
-    plan = plan_contacts(loaded.map, loaded.scenario.ugv.reel_position(), path.waypoints, config);
-  } catch (const InfeasibleError& error) {
-    throw InfeasibleError(fmt::format("{}: {}", options.path, error.what()));
-  }
+  const ContactPlanAttempt attempt =
+      try_plan_contacts(loaded.map, loaded.scenario.ugv.reel_position(), path.waypoints, config);
+  const ContactPlan& plan = attempt.plan;
   const double contacts_ms = milliseconds_since(step);
 
   step = std::chrono::steady_clock::now();
@@ -90,23 +88,32 @@ int run_risk_eval(const RiskEvalOptions& options) {
   const double risk_ms = milliseconds_since(step);
   const std::vector<std::string> names = model.element_names();
 
-  const nlohmann::json result = {{"scenario", loaded.scenario.name},
-                                 {"path_file", options.path},
-                                 {"risk", risk.risk},
-                                 {"log_survival", risk.log_survival},
-                                 {"element_names", names},
-                                 {"states", states_json(names, path, states, risk)},
-                                 {"contacts", contacts_json(loaded, path, plan)},
-                                 {"timings_ms",
-                                  {{"load", loaded.load_ms},
-                                   {"build", loaded.build_ms},
-                                   {"read_path", read_ms},
-                                   {"fields", setup.fields_ms()},
-                                   {"check_path", check_ms},
-                                   {"plan_contacts", contacts_ms},
-                                   {"risk", risk_ms},
-                                   {"total", milliseconds_since(clock)}}}};
+  // An infeasible path has no risk; its states up to the failure are still reported.
+  const bool feasible = !attempt.failure;
+  const nlohmann::json result = {
+      {"scenario", loaded.scenario.name},
+      {"path_file", options.path},
+      {"feasible", feasible},
+      {"failure", failure_json(attempt, options.path, path.lines)},
+      {"risk", feasible ? nlohmann::json(risk.risk) : nullptr},
+      {"log_survival", feasible ? nlohmann::json(risk.log_survival) : nullptr},
+      {"element_names", names},
+      {"states", states_json(names, path, states, risk)},
+      {"contacts", contacts_json(loaded, path, plan)},
+      {"timings_ms",
+       {{"load", loaded.load_ms},
+        {"build", loaded.build_ms},
+        {"read_path", read_ms},
+        {"fields", setup.fields_ms()},
+        {"check_path", check_ms},
+        {"plan_contacts", contacts_ms},
+        {"risk", risk_ms},
+        {"total", milliseconds_since(clock)}}}};
   write_json(result, options.out);
+  if (const std::optional<std::string> failure =
+          failure_message(attempt, options.path, path.lines)) {
+    throw InfeasibleError(*failure);
+  }
   std::size_t riskiest = 0;
   for (std::size_t n = 1; n < risk.states.size(); ++n) {
     if (risk.states[n].state_risk > risk.states[riskiest].state_risk) riskiest = n;

@@ -55,6 +55,8 @@ TEST_F(RiskEvalTest, APathsRiskIsEquation37OfItsStates) {
     EXPECT_TRUE(json.contains(key)) << key;
   }
   EXPECT_EQ(json["scenario"], "risk-room");
+  EXPECT_EQ(json["feasible"], true);
+  EXPECT_TRUE(json["failure"].is_null());
   const double risk = json["risk"].get<double>();
   EXPECT_GT(risk, 0.0);
   EXPECT_LT(risk, 1.0);
@@ -117,7 +119,25 @@ TEST_F(RiskEvalTest, ATetherOnAForbiddenObjectIsInfeasible) {
   const CommandResult result = eval("0.6 1.5 1.0\n0.6 2.7 0.3\n2.2 2.7 0.3\n");
   EXPECT_EQ(result.exit_code, 4) << result.err;
   EXPECT_TRUE(contains(result.err, "'crate'")) << result.err;
-  EXPECT_TRUE(contains(result.err, "path.txt")) << result.err;
+  EXPECT_TRUE(contains(result.err, "path.txt:3: waypoint 2:")) << result.err;
+  // The report is still written: no risk, the states before the failing waypoint, where and
+  // why it failed.
+  const nlohmann::json json = nlohmann::json::parse(result.out);
+  EXPECT_EQ(json["feasible"], false);
+  EXPECT_TRUE(json["risk"].is_null());
+  EXPECT_TRUE(json["log_survival"].is_null());
+  const nlohmann::json& failure = json["failure"];
+  EXPECT_EQ(failure["waypoint"], 2);
+  EXPECT_EQ(failure["line"], 3);
+  const std::string message = failure["message"].get<std::string>();
+  EXPECT_TRUE(contains(message, "'crate'")) << message;
+  EXPECT_TRUE(contains(result.err, message)) << result.err;
+  ASSERT_EQ(json["states"].size(), 2U);
+  for (const nlohmann::json& state : json["states"]) {
+    EXPECT_GE(state["state_risk"].get<double>(), 0.0);
+    EXPECT_EQ(state["contact_count"], 0);
+  }
+  EXPECT_TRUE(json["contacts"]["events"].empty());
 }
 
 TEST_F(RiskEvalTest, BadFilesGiveTheLineAndExitCode3) {

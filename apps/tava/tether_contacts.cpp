@@ -6,7 +6,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
+#include <optional>
+#include <string>
 
 #include "cli_common.hpp"
 #include "contact_events.hpp"
@@ -19,18 +20,6 @@ namespace {
 
 using TetherContactsOptions = WaypointPathOptions;
 
-// The planner's messages start "waypoint N:"; the file line of waypoint N is added to them.
-[[noreturn]] void rethrow_with_line(const InfeasibleError& error, const CheckedPath& path) {
-  const std::string message = error.what();
-  std::size_t index = 0;
-  int consumed = 0;
-  if (std::sscanf(message.c_str(), "waypoint %zu:%n", &index, &consumed) == 1 && consumed > 0 &&
-      index < path.lines.size()) {
-    throw InfeasibleError(fmt::format("{}:{}: {}", path.source, path.lines[index], message));
-  }
-  throw error;
-}
-
 int run_tether_contacts(const TetherContactsOptions& options) {
   const LoadedMap loaded = load_map(options.scenario);
   const CheckedPath path = load_checked_path(loaded, options.path);
@@ -40,13 +29,10 @@ int run_tether_contacts(const TetherContactsOptions& options) {
   config.max_contacts = options.max_contacts;
   config.max_tether_length = loaded.scenario.uav.max_tether_length;
   const auto start = std::chrono::steady_clock::now();
-  ContactPlan plan;
-  try {
-    plan = plan_contacts(loaded.map, reel, path.waypoints, config);
-  } catch (const InfeasibleError& error) {
-    rethrow_with_line(error, path);
-  }
+  const ContactPlanAttempt attempt = try_plan_contacts(loaded.map, reel, path.waypoints, config);
   const double plan_ms = milliseconds_since(start);
+  const ContactPlan& plan = attempt.plan;
+  const std::optional<std::string> failure = failure_message(attempt, path.source, path.lines);
 
   const auto name_of = [&](ObjectId id) { return loaded.map.object(id).name; };
   nlohmann::json waypoints = nlohmann::json::array();
@@ -84,11 +70,15 @@ int run_tether_contacts(const TetherContactsOptions& options) {
       {"max_tether_length", config.max_tether_length},
       {"contact_limit", config.max_contacts},
       {"contact_offset", config.contact_offset},
-      {"waypoint_count", plan.waypoints.size()},
+      {"waypoint_count", path.waypoints.size()},
+      {"feasible", !attempt.failure},
+      {"failure", failure_json(attempt, path.source, path.lines)},
       {"waypoints", waypoints},
       {"events", events},
       {"max_contacts", plan.max_contact_count},
-      {"longest_tether", {{"waypoint", longest_at}, {"length", longest}}},
+      {"longest_tether", plan.waypoints.empty()
+                             ? nlohmann::json(nullptr)
+                             : nlohmann::json{{"waypoint", longest_at}, {"length", longest}}},
       {"timings_ms",
        {{"load_scenario", loaded.load_ms},
         {"build_map", loaded.build_ms},
@@ -97,16 +87,22 @@ int run_tether_contacts(const TetherContactsOptions& options) {
         {"plan_contacts", plan_ms}}}};
   write_json(result, options.out);
 
-  spdlog::info("{}: {} waypoints; contacts: {} formed, {} relaxed, at most {} at once", path.source,
-               plan.waypoints.size(), pushes, plan.events.size() - pushes, plan.max_contact_count);
+  spdlog::info(
+      "{}: {} of {} waypoints planned; contacts: {} formed, {} relaxed, at most {} at once",
+      path.source, plan.waypoints.size(), path.waypoints.size(), pushes,
+      plan.events.size() - pushes, plan.max_contact_count);
   for (const ContactEvent& event : plan.events) {
     spdlog::info(
         "  waypoint {} (line {}): {} a contact on '{}' at ({:.3f}, {:.3f}, {:.3f}), {} now",
         event.waypoint, path.lines[event.waypoint], to_string(event.kind), name_of(event.object),
         event.point.x(), event.point.y(), event.point.z(), event.depth);
   }
-  spdlog::info("longest tether {:.2f} m of {:.2f} m at waypoint {}; planned in {:.2f} ms", longest,
-               config.max_tether_length, longest_at, plan_ms);
+  if (!plan.waypoints.empty()) {
+    spdlog::info("longest tether {:.2f} m of {:.2f} m at waypoint {}; planned in {:.2f} ms",
+                 longest, config.max_tether_length, longest_at, plan_ms);
+  }
+  // The report is written first, so that it shows how far the plan got.
+  if (failure) throw InfeasibleError(*failure);
   return 0;
 }
 

@@ -62,6 +62,8 @@ void expect_well_formed(const nlohmann::json& json) {
        {"load_scenario", "build_map", "read_path", "check_path", "plan_contacts"}) {
     EXPECT_TRUE(json["timings_ms"].contains(timing)) << timing;
   }
+  EXPECT_EQ(json["feasible"], true);
+  EXPECT_TRUE(json["failure"].is_null());
 }
 
 TEST_F(TetherContactsTest, TheRayCastingPathKeepsTheTetherStraight) {
@@ -172,22 +174,26 @@ TEST_F(TetherContactsTest, AContactOnAnObjectThatForbidsItExitsWithFour) {
   const auto path = write("ball.txt",
                           "# behind the exercise ball\n2.5 3.5 1.5\n1.2 5.0 1.0\n1.0 5.8 0.5\n"
                           "1.9 6.0 0.5\n");
+  const std::string out = (work_ / "ball.json").string();
   const CommandResult result =
-      tava("tether contacts --scenario " + kIndoor + " --path " + path.string());
+      tava("tether contacts --scenario " + kIndoor + " --path " + path.string() + " --out " + out);
   EXPECT_EQ(result.exit_code, 4) << result.err;
   EXPECT_TRUE(contains(result.err,
                        "ball.txt:5: waypoint 3: the tether would wrap "
                        "'exercise-ball'"))
       << result.err;
   EXPECT_TRUE(contains(result.err, "does not allow tether contact")) << result.err;
+  // The report names the waypoint and holds the three before it.
+  const nlohmann::json json = nlohmann::json::parse(read_file(out));
+  EXPECT_EQ(json["feasible"], false);
+  EXPECT_EQ(json["failure"]["waypoint"], 3);
+  EXPECT_EQ(json["failure"]["line"], 5);
+  EXPECT_TRUE(contains(json["failure"]["message"].get<std::string>(), "'exercise-ball'"));
+  EXPECT_EQ(json["waypoints"].size(), 3U);
+  EXPECT_EQ(json["waypoint_count"], 4);
 }
 
-TEST_F(TetherContactsTest, TooManyContactsOrTooLittleTetherExitWithFour) {
-  const CommandResult limited = tava("tether contacts --max-contacts 1 --scenario " + kColumn +
-                                     " --path " + shipped_path("two-contacts"));
-  EXPECT_EQ(limited.exit_code, 4) << limited.err;
-  EXPECT_TRUE(contains(limited.err, "more than 1 contacts")) << limited.err;
-
+TEST_F(TetherContactsTest, TooLittleTetherExitsWithFour) {
   const auto scenario = write("short.yaml", R"(name: short-tether
 map:
   bounds: {min: [0, 0, 0], max: [4, 4, 3]}
@@ -204,6 +210,80 @@ tasks:
   EXPECT_TRUE(contains(short_tether.err, "far.txt:2: waypoint 1: the tether would need"))
       << short_tether.err;
   EXPECT_TRUE(contains(short_tether.err, "the reel holds 2.00 m")) << short_tether.err;
+  // The report, on stdout without --out: waypoint 0 planned, waypoint 1 failed.
+  const nlohmann::json json = nlohmann::json::parse(short_tether.out);
+  EXPECT_EQ(json["failure"]["waypoint"], 1);
+  EXPECT_EQ(json["failure"]["line"], 2);
+  EXPECT_TRUE(contains(json["failure"]["message"].get<std::string>(), "the reel holds 2.00 m"));
+  ASSERT_EQ(json["waypoints"].size(), 1U);
+  EXPECT_TRUE(json["events"].empty());
+}
+
+// An infeasible path (exit 4) still writes its report: the waypoints planned before the one
+// that failed, the events up to the failure, and where and why it failed.
+TEST_F(TetherContactsTest, AnInfeasiblePathReportsWhatWasPlannedUpToTheFailure) {
+  const nlohmann::json whole = plan("two-contacts");
+  const std::string out = (work_ / "limited.json").string();
+  const CommandResult result = tava("tether contacts --max-contacts 1 --scenario " + kColumn +
+                                    " --path " + shipped_path("two-contacts") + " --out " + out);
+  EXPECT_EQ(result.exit_code, 4) << result.err;
+  const nlohmann::json json = nlohmann::json::parse(read_file(out));
+  EXPECT_EQ(json["feasible"], false);
+  EXPECT_EQ(json["contact_limit"], 1);
+  // It fails where the unlimited plan wraps its second edge.
+  const nlohmann::json& second_push = whole["events"][1];
+  const nlohmann::json& failure = json["failure"];
+  EXPECT_EQ(failure["waypoint"], second_push["waypoint"]);
+  EXPECT_EQ(failure["line"], second_push["line"]);
+  const std::string message = failure["message"].get<std::string>();
+  EXPECT_TRUE(contains(message, "two-contacts.txt:" + std::to_string(failure["line"].get<int>()) +
+                                    ": waypoint " + std::to_string(failure["waypoint"].get<int>()) +
+                                    ": the tether would need more than 1 contacts"))
+      << message;
+  EXPECT_TRUE(contains(result.err, message)) << result.err;
+  // Up to there, the unlimited plan.
+  EXPECT_EQ(json["waypoint_count"], whole["waypoint_count"]);
+  const std::size_t planned = failure["waypoint"].get<std::size_t>();
+  ASSERT_EQ(json["waypoints"].size(), planned);
+  for (std::size_t index = 0; index < planned; ++index) {
+    EXPECT_EQ(json["waypoints"][index], whole["waypoints"][index]) << index;
+  }
+  ASSERT_EQ(json["events"].size(), 1U);
+  EXPECT_EQ(json["events"][0], whole["events"][0]);
+  EXPECT_EQ(json["max_contacts"], 1);
+  EXPECT_LT(json["longest_tether"]["waypoint"].get<std::size_t>(), planned);
+}
+
+// README.md's own scene, a route round the column ending straight behind it on the line from
+// the reel through the column: the tether wraps the column's two +y edges.
+TEST_F(TetherContactsTest, TheReadmeSiteRouteEndingStraightBehindTheColumnWrapsTwoEdges) {
+  const auto scenario = write("my-site.yaml", R"(name: my-site
+map:
+  bounds: {min: [0, 0, -0.1], max: [12, 8, 4]}
+  resolution: 0.1
+  objects:
+    - {name: floor, ground: {height: 0.0}}
+    - {name: column, box: {center: [6, 4, 1.5], size: [0.4, 0.4, 3.0]}, tether_contact: true}
+ugv: {position: [1, 4, 0], yaw_deg: 0, reel_offset: [-0.2, 0, 0.45]}
+uav: {radius: 0.3, max_tether_length: 12}
+tasks:
+  - {name: open-valve, affordance: manipulability, point: [7, 4, 0.8], heading_deg: 0}
+)");
+  const auto route =
+      write("route.txt", "0.8 4.0 1.0\n5 4.8 2.4\n6 5.0 2.4\n7.2 4.8 2.4\n7.2 4.0 1.45\n");
+  const CommandResult result =
+      tava("tether contacts --scenario " + scenario.string() + " --path " + route.string());
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const nlohmann::json json = nlohmann::json::parse(result.out);
+  EXPECT_EQ(json["max_contacts"], 2);
+  const nlohmann::json& contacts = json["waypoints"].back()["contacts"];
+  ASSERT_EQ(contacts.size(), 2U);
+  EXPECT_NEAR(contacts[0]["point"][0].get<double>(), 5.798, 1e-9);
+  EXPECT_NEAR(contacts[1]["point"][0].get<double>(), 6.202, 1e-9);
+  for (const nlohmann::json& contact : contacts) {
+    EXPECT_NEAR(contact["point"][1].get<double>(), 4.202, 1e-9);
+    EXPECT_EQ(contact["object"], "column");
+  }
 }
 
 TEST_F(TetherContactsTest, UsageErrorsExitWithTwo) {

@@ -237,8 +237,9 @@ GrazingContact find_grazing_contact(const VoxelMap& map, const Vec3& anchor, con
           clear_configuration};
 }
 
-ContactPlan plan_contacts(const VoxelMap& map, const Vec3& reel, const std::vector<Vec3>& path,
-                          const ContactPlannerConfig& config) {
+ContactPlanAttempt try_plan_contacts(const VoxelMap& map, const Vec3& reel,
+                                     const std::vector<Vec3>& path,
+                                     const ContactPlannerConfig& config) {
   check_config(config, map.geometry().resolution);
   if (path.empty()) {
     throw std::invalid_argument("plan_contacts: the path has no waypoints");
@@ -265,12 +266,27 @@ ContactPlan plan_contacts(const VoxelMap& map, const Vec3& reel, const std::vect
         object_name(map, takeoff.blocker.object)));
   }
   Planner planner(map, reel, config);
+  ContactPlanAttempt attempt;
   Vec3 previous = reel;  // the UAV takes off from the reel, which sees waypoint 0
   for (std::size_t index = 0; index < path.size(); ++index) {
-    planner.visit(index, previous, path[index]);
+    try {
+      planner.visit(index, previous, path[index]);
+    } catch (const InfeasibleError& error) {
+      // The planner throws before it records the waypoint, so its plan ends just before it.
+      attempt.failure = ContactPlanFailure{index, error.what()};
+      break;
+    }
     previous = path[index];
   }
-  return planner.take_plan();
+  attempt.plan = planner.take_plan();
+  return attempt;
+}
+
+ContactPlan plan_contacts(const VoxelMap& map, const Vec3& reel, const std::vector<Vec3>& path,
+                          const ContactPlannerConfig& config) {
+  ContactPlanAttempt attempt = try_plan_contacts(map, reel, path, config);
+  if (attempt.failure) throw InfeasibleError(attempt.failure->message);
+  return std::move(attempt.plan);
 }
 
 }  // namespace tava

@@ -238,6 +238,69 @@ TEST(ContactPlanner, TheReelsTetherLengthAndContactCountAreLimits) {
   }
 }
 
+// Two plans agree on a waypoint: same position, stack and lengths.
+void expect_same_waypoint(const PlannedWaypoint& a, const PlannedWaypoint& b) {
+  EXPECT_EQ(a.position, b.position);
+  ASSERT_EQ(a.stack.size(), b.stack.size());
+  for (std::size_t n = 0; n < a.stack.size(); ++n) {
+    EXPECT_EQ(a.stack[n].point, b.stack[n].point);
+    EXPECT_EQ(a.stack[n].object, b.stack[n].object);
+  }
+  EXPECT_EQ(a.static_length, b.static_length);
+  EXPECT_EQ(a.effective_length, b.effective_length);
+}
+
+TEST(ContactPlanner, AnAttemptKeepsThePlanUpToTheInfeasibleWaypoint) {
+  const std::vector<Vec3> path = shipped_path("two-contacts");
+  const ContactPlan whole = plan_on_column(path);
+  ASSERT_EQ(whole.events.size(), 2U);
+
+  // Planned through: the same plan, no failure.
+  const ContactPlanAttempt through = try_plan_contacts(iros_column().map, iros_column().reel, path);
+  EXPECT_FALSE(through.failure.has_value());
+  ASSERT_EQ(through.plan.waypoints.size(), whole.waypoints.size());
+  EXPECT_EQ(through.plan.events.size(), whole.events.size());
+
+  // One contact allowed: it fails where the second edge is wrapped, with plan_contacts' error.
+  ContactPlannerConfig config;
+  config.max_contacts = 1;
+  const ContactPlanAttempt limited =
+      try_plan_contacts(iros_column().map, iros_column().reel, path, config);
+  ASSERT_TRUE(limited.failure.has_value());
+  const std::size_t failed = limited.failure->waypoint;
+  EXPECT_EQ(failed, whole.events[1].waypoint);
+  try {
+    plan_on_column(path, config);
+    FAIL() << "two contacts were planned with a limit of one";
+  } catch (const InfeasibleError& error) {
+    EXPECT_EQ(limited.failure->message, error.what());
+  }
+  ASSERT_EQ(limited.plan.waypoints.size(), failed);
+  for (std::size_t index = 0; index < failed; ++index) {
+    expect_same_waypoint(limited.plan.waypoints[index], whole.waypoints[index]);
+  }
+  ASSERT_EQ(limited.plan.events.size(), 1U);
+  EXPECT_EQ(limited.plan.events[0].point, whole.events[0].point);
+  EXPECT_EQ(limited.plan.max_contact_count, 1U);
+
+  // Too little tether: it fails at the first waypoint the tether does not reach.
+  config = {};
+  config.max_tether_length = 3.0;
+  const auto reaches = [&](const PlannedWaypoint& planned) {
+    return planned.static_length + planned.effective_length <= config.max_tether_length;
+  };
+  const auto first_out_of_reach =
+      std::find_if_not(whole.waypoints.begin(), whole.waypoints.end(), reaches);
+  ASSERT_NE(first_out_of_reach, whole.waypoints.end());
+  const ContactPlanAttempt short_tether =
+      try_plan_contacts(iros_column().map, iros_column().reel, path, config);
+  ASSERT_TRUE(short_tether.failure.has_value());
+  EXPECT_EQ(short_tether.failure->waypoint,
+            static_cast<std::size_t>(first_out_of_reach - whole.waypoints.begin()));
+  EXPECT_NE(short_tether.failure->message.find("the reel holds 3.00 m"), std::string::npos);
+  EXPECT_EQ(short_tether.plan.waypoints.size(), short_tether.failure->waypoint);
+}
+
 TEST(ContactPlanner, RefusesMisuse) {
   const IrosColumn& column = iros_column();
   EXPECT_THROW(plan_contacts(column.map, column.reel, {}), std::invalid_argument);

@@ -10,6 +10,8 @@
 
 #include <cstddef>
 #include <limits>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "tava/core/types.hpp"
@@ -67,6 +69,29 @@ std::vector<PlannedWaypoint> waypoints_with_stack(const ContactStack& stack,
 // the tether starts straight).
 ContactPlan plan_contacts(const VoxelMap& map, const Vec3& reel, const std::vector<Vec3>& path,
                           const ContactPlannerConfig& config = {});
+
+// Where and why planning a path's contacts stopped: the first waypoint that could not be
+// planned and the InfeasibleError message plan_contacts throws for it ("waypoint N: ...").
+struct ContactPlanFailure {
+  std::size_t waypoint = 0;
+  std::string message;
+};
+
+// A contact plan that may stop short of the path's end.
+struct ContactPlanAttempt {
+  // Without a failure, plan_contacts' plan. With one: every waypoint before the failing one,
+  // and the events up to the failure, those at the failing waypoint before it failed included
+  // (max_contact_count counts them too).
+  ContactPlan plan;
+  std::optional<ContactPlanFailure> failure;
+};
+
+// plan_contacts, returning what was planned up to an infeasible waypoint instead of throwing
+// InfeasibleError; std::invalid_argument on the same misuse. plan_contacts is this, throwing
+// the failure's message.
+ContactPlanAttempt try_plan_contacts(const VoxelMap& map, const Vec3& reel,
+                                     const std::vector<Vec3>& path,
+                                     const ContactPlannerConfig& config = {});
 
 // Whether any occupied voxel's cube overlaps the closed triangle (a, b, c): an exact
 // triangle-box test on every occupied voxel near the triangle, not its three projections.
