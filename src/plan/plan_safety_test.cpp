@@ -349,12 +349,17 @@ Tally check_plan_to(const ScenarioWorld& world, const Vec3& start, const Index3&
     EXPECT_EQ(got.contact_count(), planned.contact_count()) << label << " waypoint " << n;
     EXPECT_EQ(plan.best.path[n].tether.contacts, planned.contact_count())
         << label << " waypoint " << n << ": the search's tether";
+    EXPECT_EQ(plan.best.path[n].anchor, planned.active().point)
+        << label << " waypoint " << n << ": the search's anchor";
     for (std::size_t c = 0; c < std::min(got.stack.size(), planned.stack.size()); ++c) {
       EXPECT_EQ(got.stack[c].point, planned.stack[c].point) << label << " waypoint " << n;
     }
   }
   const PathRisk risk = evaluate_path_risk(world.model, risk_states_of(planning, evaluated));
   EXPECT_EQ(risk.risk, plan.breakdown.risk) << label;
+  // The search's own sum of -log(1 - r) terms, in another order (risk_costs_test.cpp).
+  EXPECT_NEAR(plan.best.risk, plan.breakdown.risk, 1e-12 * std::max(1.0, plan.breakdown.risk))
+      << label;
   EXPECT_EQ(independent_breach(world.map, plan.contacts, world.scenario.uav.radius,
                                world.scenario.uav.tether_margin, world.clearance.anchor_skip(),
                                world.scenario.uav.max_tether_length),

@@ -33,19 +33,19 @@ struct IndoorWorld {
   ScalarField distance = compute_distance_field(map);
   ScalarField visibility = compute_visibility_field(map, scenario.map.visibility);
   InflatedMask free = inflate_obstacles(map, distance, scenario.uav.radius);
-  VoxelMap tether_map =
-      with_tether_margin(map, scenario.uav.tether_margin, {scenario.ugv.reel_position()});
+  TetherClearance clearance{map, scenario.uav.tether_margin, {scenario.ugv.reel_position()}};
   RiskModel model{scenario.risk};
 
   PlanningWorld planning() const {
-    return {tether_map,
+    return {map,
             free,
             distance,
             visibility,
             scenario.ugv.reel_position(),
             scenario.uav.radius,
             scenario.uav.max_tether_length,
-            model.exposure_for_step(distance.geometry.resolution)};
+            model.exposure_for_step(distance.geometry.resolution),
+            &clearance};
   }
 };
 
@@ -56,13 +56,9 @@ struct IndoorWorld {
 // at most 1. 1e-12 leaves room for longer paths.
 constexpr double kRoundingTolerance = 1e-12;
 
-// The search's tether label keeps one anchor per contact point rounded to 1e-4 m
-// (tether_label.cpp): a contact that rounds as one found before, by another step, takes that
-// one's point, up to this far from the contact plan_contacts computes for the step itself.
-const double kAnchorQuantum = std::sqrt(3.0) * 1e-4;
-// Anchors this close are the same contact computed twice, up to rounding.
-constexpr double kSamePoint = 1e-12;
-
+// The search's tether label shares one anchor between the steps that find the same contact
+// point, and contacts lie on a 0.1 mm lattice (find_grazing_contact): the planned path's own
+// contacts are the search's anchors, to the bit.
 struct Agreement {
   std::size_t max_contacts = 0;  // of the plan
   bool same_anchors = false;     // the search's anchors are the plan's, to rounding
@@ -95,21 +91,15 @@ std::optional<Agreement> check_plan_to(const IndoorWorld& world, const Index3& v
     EXPECT_EQ(searched[n].tether.contacts, planned.contact_count()) << label << " state " << n;
     anchor_gap = std::max(anchor_gap, (searched[n].anchor - planned.active().point).norm());
   }
-  const Agreement agreement{plan.contacts.max_contact_count, anchor_gap <= kSamePoint,
+  const Agreement agreement{plan.contacts.max_contact_count, anchor_gap == 0.0,
                             std::abs(plan.breakdown.risk - plan.best.risk)};
   std::printf(
       "%s: %zu states, %zu contacts at most, anchors %.3g m apart, risk %.17g, "
       "off by %.3g\n",
       label.c_str(), searched.size(), plan.contacts.max_contact_count, anchor_gap,
       plan.breakdown.risk, agreement.risk_gap);
-  if (agreement.same_anchors) {
-    EXPECT_LE(agreement.risk_gap, kRoundingTolerance * std::max(1.0, plan.breakdown.risk)) << label;
-  } else {
-    // A tether micrometres longer or shorter: the risks differ by far less than any that
-    // matters, but more than rounding.
-    EXPECT_LE(anchor_gap, kAnchorQuantum) << label;
-    EXPECT_LE(agreement.risk_gap, 1e-6) << label;
-  }
+  EXPECT_TRUE(agreement.same_anchors) << label << ": anchors " << anchor_gap << " m apart";
+  EXPECT_LE(agreement.risk_gap, kRoundingTolerance * std::max(1.0, plan.breakdown.risk)) << label;
   return agreement;
 }
 
@@ -145,12 +135,14 @@ TEST_F(RiskStepCostsOnIndoorMockup, TheSearchsRiskIsTheEvaluatorsOnManualViewpoi
   EXPECT_GE(wrapped_alike, 1);
 }
 
-// Far along the right partition: the tether wraps a corner of the white column late in a long
-// path, where the search's anchor can be one the label table interned from another step.
+// The far corner of the room: the tether wraps late in a long path, where the search's anchor
+// is one the label table interned from another step (with points rounded to 0.1 mm as keys and
+// not on a lattice, such an anchor was up to 0.17 mm off the path's own contact, and the two
+// risks 2.4e-8 apart).
 TEST_F(RiskStepCostsOnIndoorMockup, AWrappedTetherFarFromTheReelKeepsTheRisk) {
   const IndoorWorld& world = *world_;
   const std::optional<Index3> voxel =
-      world.map.geometry().voxel_containing(Vec3(7.1654, 0.5456, 0.6721));
+      world.map.geometry().voxel_containing(Vec3(7.45, 5.45, 2.85));
   ASSERT_TRUE(voxel.has_value());
   const std::optional<Agreement> agreement = check_plan_to(world, *voxel);
   ASSERT_TRUE(agreement.has_value());

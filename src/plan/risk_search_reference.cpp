@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -100,16 +101,16 @@ class Labels {
            config_.contacts.clearance->violated_by(anchor, end, end_is_anchor) == kFreeSpace;
   }
   std::uint32_t intern(const Vec3& point, ObjectId object, std::uint32_t below) {
-    const std::array<std::int64_t, 4> rounded = {below, std::llround(point.x() * 1e4),
-                                                 std::llround(point.y() * 1e4),
-                                                 std::llround(point.z() * 1e4)};
-    const auto found = interned_.find(rounded);
+    const std::array<std::int64_t, 4> key = {below, std::bit_cast<std::int64_t>(point.x()),
+                                                 std::bit_cast<std::int64_t>(point.y()),
+                                                 std::bit_cast<std::int64_t>(point.z())};
+    const auto found = interned_.find(key);
     if (found != interned_.end()) return found->second;
     const AnchorNode& under = nodes_[below];
     const auto id = static_cast<std::uint32_t>(nodes_.size());
     nodes_.push_back(AnchorNode{point, object, below, under.contacts + 1,
                                 under.static_length + (point - under.point).norm()});
-    interned_.emplace(rounded, id);
+    interned_.emplace(key, id);
     return id;
   }
 

@@ -90,9 +90,9 @@ std::uint32_t TetherLabels::relax_all(std::uint32_t node, std::size_t voxel) {
 }
 
 std::uint32_t TetherLabels::intern(const Vec3& point, ObjectId object, std::uint32_t below) {
-  const std::array<std::int64_t, 4> key = {below, std::llround(point.x() * 1e4),
-                                           std::llround(point.y() * 1e4),
-                                           std::llround(point.z() * 1e4)};
+  const std::array<std::int64_t, 4> key = {below, std::bit_cast<std::int64_t>(point.x()),
+                                           std::bit_cast<std::int64_t>(point.y()),
+                                           std::bit_cast<std::int64_t>(point.z())};
   const auto found = interned_.find(key);
   if (found != interned_.end()) return found->second;
   const AnchorNode& under = nodes_[below];

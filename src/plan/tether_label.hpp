@@ -117,7 +117,8 @@ class TetherLabels {
   static constexpr std::size_t kRecentPage = 4096;
   PagedArray<RecentStep, kRecentPage> recent_;
   std::vector<Outcome> wrap_outcomes_;  // kMoveCount per block
-  // Anchors met twice (the same point, in units of 0.1 mm, over the same stack) share a node.
+  // Anchors met twice (the same point over the same stack; contacts lie on a 0.1 mm lattice,
+  // find_grazing_contact) share a node.
   std::map<std::array<std::int64_t, 4>, std::uint32_t> interned_;
 };
 

@@ -26,6 +26,15 @@ constexpr double kSweepStepVoxels = 0.25;
 // any offset.
 constexpr double kOnFace = 1e-9;
 
+// Contacts lie on a lattice of this pitch, metres: two steps of the min-risk search that wrap
+// the same edge at points closer than this find the same point, so the search can share one
+// label between them and the planned path's own contact is that label's, to the bit.
+constexpr double kContactLattice = 1e-4;
+
+Vec3 snapped_to_contact_lattice(const Vec3& point) {
+  return (point / kContactLattice).array().round().matrix() * kContactLattice;
+}
+
 // Whether a point lies in a free voxel (outside the grid is free).
 bool in_free_voxel(const VoxelMap& map, const Vec3& point) {
   const std::optional<Index3> voxel = map.geometry().voxel_containing(point);
@@ -40,7 +49,9 @@ bool in_free_voxel(const VoxelMap& map, const Vec3& point) {
 // the waypoints lie on voxel faces), and a contact left on that edge would not see past its
 // own cube, so the wrap would find the same contact again and again. When that point is not
 // free or the anchor does not see it (a concave corner of several voxels), the tether's own
-// point nearest the cube is used instead: it is free because that tether was.
+// point nearest the cube is used instead: it is free because that tether was. Either is
+// rounded onto the contact lattice where it stays free and seen; the rare point that does
+// not is kept as it is.
 Vec3 place_contact(const VoxelMap& map, const Vec3& anchor,
                    const detail::SegmentBoxNearest& nearest, const Vec3& box_min,
                    const Vec3& box_max, double offset) {
@@ -54,7 +65,12 @@ Vec3 place_contact(const VoxelMap& map, const Vec3& anchor,
       contact[axis] = box_max[axis] + offset;
     }
   }
-  if (in_free_voxel(map, contact) && line_of_sight(map, anchor, contact)) return contact;
+  for (const Vec3& candidate : {contact, nearest.segment_point}) {
+    const Vec3 on_lattice = snapped_to_contact_lattice(candidate);
+    if (in_free_voxel(map, on_lattice) && line_of_sight(map, anchor, on_lattice)) {
+      return on_lattice;
+    }
+  }
   return nearest.segment_point;
 }
 

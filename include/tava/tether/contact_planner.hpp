@@ -110,8 +110,9 @@ bool obstacle_in_triangle(const VoxelMap& map, const Vec3& a, const Vec3& b, con
 // grazing point on the obstacle's surface, moved `offset` metres out of the obstacle across
 // every face of the grazed voxel that the last free tether passes outside of or touches (it
 // touches the voxel when it runs exactly through its edge or corner, which line of sight
-// allows), and the object touched. `clear_configuration` receives the last free position of
-// the far end.
+// allows) and rounded to the nearest 0.1 mm (so that the same contact found from two nearby
+// configurations is the same point), and the object touched. `clear_configuration` receives
+// the last free position of the far end.
 struct GrazingContact {
   Vec3 point = Vec3::Zero();
   ObjectId object = kFreeSpace;
