@@ -56,6 +56,7 @@ void time_min_risk_field(benchmark::State& state, const Search& search) {
   const RiskModel model(world.scenario.risk);
   const RiskStepCosts costs(model, world.distance, world.visibility, world.scenario.uav.radius);
   RiskSearchConfig config;
+  config.max_risk = model.max_risk();  // the cap plan_task searches with
   config.contacts.max_tether_length = world.scenario.uav.max_tether_length;
   std::size_t expanded = 0;
   for (auto _ : state) {

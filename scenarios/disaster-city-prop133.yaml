@@ -197,3 +197,8 @@ tasks:
 viewpoint_study:
   viewpoints: ../data/viewpoint-study/viewpoints.csv
   trials: ../data/viewpoint-study/trials.csv
+
+# Risk: no `risk:` section, so the default field profile (config/risk-field.yaml). The paper
+# publishes no risk figure for this deployment to reproduce, and a collapsed building is the
+# kind of site that profile is for; `risk: {profile: paper}` plans it with the paper's
+# magnitudes (docs/architecture.md, "Risk profiles").

@@ -124,3 +124,9 @@ tasks:
 viewpoint_study:
   viewpoints: ../data/viewpoint-study/viewpoints.csv
   trials: ../data/viewpoint-study/trials.csv
+
+# Risk: the paper profile (config/risk-paper.yaml), the magnitudes of the paper's worked
+# examples, because this scenario reproduces the paper's indoor test and docs/validation.md
+# compares its plans with the paper's. The default field profile reads the same flights far
+# smaller (docs/architecture.md, "Risk profiles").
+risk: {profile: paper}

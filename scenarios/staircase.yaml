@@ -103,3 +103,9 @@ tasks:
 viewpoint_study:
   viewpoints: ../data/viewpoint-study/viewpoints.csv
   trials: ../data/viewpoint-study/trials.csv
+
+# Risk: the paper profile (config/risk-paper.yaml): this is the map its per-state magnitudes were
+# calibrated on (the staircase tables, 0.4 m voxels), so later risk figures compare with those
+# tables and docs/validation.md's reproduction holds. The default field profile reads the same
+# flights far smaller (docs/architecture.md, "Risk profiles").
+risk: {profile: paper}

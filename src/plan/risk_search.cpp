@@ -1,5 +1,7 @@
 #include "tava/plan/risk_search.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -154,7 +156,12 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
   const auto start_component = static_cast<std::uint32_t>(start_index * kComponents + kNoMove);
   const double start_cost =
       locale[start_index] + costs.traverse_cost(labels.tether_at(0, start_index));
-  if (!(start_cost <= max_cost)) throw InfeasibleError("the start itself is too risky");
+  if (!(start_cost <= max_cost)) {
+    throw InfeasibleError(
+        fmt::format("the start itself is too risky: its risk {:.4g} exceeds "
+                    "the risk cap max_risk={}",
+                    -std::expm1(-start_cost), config.max_risk));
+  }
   const std::size_t start_slot = slot_of(start_index, kStartSlot, flat_step);
   field.cost_.at(start_slot) = start_cost;
   field.parent_.at(start_slot) = static_cast<std::uint32_t>(start_slot);
@@ -212,11 +219,16 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
       double& target_cost = target_costs[move];
       // Traverse terms are >= 0: skip the label work when even without them it is no better.
       const double bound = cost + action_after[move] + locale[next];
-      if (!(bound < target_cost) || bound > max_cost) continue;
+      if (!(bound < target_cost)) continue;
+      if (bound > max_cost) {
+        field.capped_ += std::isfinite(bound) ? 1 : 0;  // +inf: may not be entered at all
+        continue;
+      }
       const plan_detail::TetherLabels::Outcome& step =
           labels.cached_step(node, voxel, next, static_cast<int>(move), costs);
       if (step.node == plan_detail::TetherLabels::kRejected) continue;
       const double total = bound + step.traverse;
+      if (total < target_cost && total > max_cost && std::isfinite(total)) ++field.capped_;
       if (total < target_cost && total <= max_cost) {
         target_cost = total;
         field.parent_.at(first_target + move) = static_cast<std::uint32_t>(slot);

@@ -209,6 +209,42 @@ TEST(RiskSearch, StartInAnObstacleIsInfeasible) {
                InfeasibleError);
 }
 
+// The cap prunes: along a corridor of 0.1 risk per voxel (and 0.04 per 1 m step) a cap of 0.5
+// leaves the far voxels unreachable and counts the steps it refused; without a cap, none.
+TEST(RiskSearch, TheRiskCapPrunesAndCountsTheStepsItRefused) {
+  auto rng = make_rng(3);
+  TinyWorld world = random_world(Index3(10, 1, 1), 0, rng);
+  const TestCosts costs(std::vector<double>(10, 0.1), 0.0, 0.0);
+  const Vec3 start = world.map.geometry().center(Index3::Zero());
+  RiskSearchConfig config;
+  const RiskField open = compute_risk_field(world.map, world.free, start, start, costs, config);
+  EXPECT_EQ(open.capped_steps(), 0U);
+  EXPECT_TRUE(open.risk_at(Index3(9, 0, 0)).has_value());
+  config.max_risk = 0.5;
+  const RiskField capped = compute_risk_field(world.map, world.free, start, start, costs, config);
+  EXPECT_GT(capped.capped_steps(), 0U);
+  std::size_t reached = 0;
+  for (int x = 0; x < 10; ++x) {
+    const std::optional<double> risk = capped.risk_at(Index3(x, 0, 0));
+    if (!risk) continue;
+    EXPECT_LE(*risk, 0.5);
+    EXPECT_NEAR(*risk, *open.risk_at(Index3(x, 0, 0)), 1e-12);
+    ++reached;
+  }
+  EXPECT_GT(reached, 1U);
+  EXPECT_LT(reached, 10U);
+  // A start riskier than the cap says so.
+  config.max_risk = 0.05;
+  try {
+    compute_risk_field(world.map, world.free, start, start, costs, config);
+    ADD_FAILURE() << "no InfeasibleError";
+  } catch (const InfeasibleError& error) {
+    EXPECT_NE(std::string(error.what()).find("exceeds the risk cap max_risk=0.05"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
 // A search stopped by its settle hook keeps what it settled exactly as the full field has it
 // (risk and path, ties included) and reports every other voxel unreachable.
 // Toward one goal the search is A*. For locale and action elements the goal's risk, and that

@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "early_stop.hpp"
 #include "tava/core/error.hpp"
@@ -110,6 +112,7 @@ TaskPlan plan_task(const PlanningWorld& world, const RiskModel& model, const Vec
                     world.state_exposure, exposure));
   }
   RiskSearchConfig search = config.search;
+  search.max_risk = std::min(search.max_risk, model.max_risk());  // the tighter cap
   if (search.contacts.clearance == nullptr) search.contacts.clearance = world.tether_clearance;
   search.contacts.max_tether_length =
       std::min(search.contacts.max_tether_length, world.max_tether_length);
@@ -145,11 +148,22 @@ TaskPlan plan_task(const PlanningWorld& world, const RiskModel& model, const Vec
       select_viewpoints(field, candidates, reward, config.selection);
   plan.selection_ms = milliseconds_since(clock);
   if (choices.empty()) {
+    const std::string none = fmt::format(
+        "none of the {} viewpoint candidates is reachable from ({:.2f}, {:.2f}, {:.2f})",
+        candidates.size(), start.x(), start.y(), start.z());
+    // Steps refused at the cap say that a riskier path might have reached one; with none,
+    // only the tether's length and contact rules bound the search.
+    if (field.capped_steps() > 0) {
+      throw InfeasibleError(fmt::format(
+          "the risk cap max_risk={} limits the plan: {}; the search refused {} steps whose path "
+          "risk would exceed the cap (the risk configuration's max_risk; the tether's {:.1f} m "
+          "may bound it too)",
+          search.max_risk, none, field.capped_steps(), world.max_tether_length));
+    }
     throw InfeasibleError(fmt::format(
-        "none of the {} viewpoint candidates is reachable from ({:.2f}, {:.2f}, {:.2f}) within "
-        "the tether's {:.1f} m and the risk limit {}",
-        candidates.size(), start.x(), start.y(), start.z(), world.max_tether_length,
-        search.max_risk));
+        "{} within the tether's {:.1f} m and its contact rules (at most {} contacts, only on "
+        "objects that allow them); the risk cap max_risk={} refused no step",
+        none, world.max_tether_length, search.contacts.max_contacts, search.max_risk));
   }
   plan.best = std::move(choices.front());
   plan.alternatives.assign(std::make_move_iterator(choices.begin() + 1),

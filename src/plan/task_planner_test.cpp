@@ -20,13 +20,14 @@
 namespace tava {
 namespace {
 
-// A map with its fields and risk model, as PlanningSetup builds them.
+// A map with its fields and risk model, as PlanningSetup builds them. The paper profile: its
+// large per-state risks reach the trials' caps and risk floors on these small grids.
 struct TestWorld {
   VoxelMap map;
   ScalarField distance;
   ScalarField visibility;
   InflatedMask free;
-  RiskModel model;
+  RiskModel model{risk_profile(RiskProfile::kPaper)};
   Vec3 reel = Vec3::Zero();
   double radius = 0.15;
   double max_tether_length = 10.0;
@@ -100,6 +101,7 @@ Comparison expect_plan_as_full_field(const TestWorld& world, const Vec3& start,
                                      const ScalarField& reward, const TaskPlannerConfig& config,
                                      const std::string& label) {
   RiskSearchConfig search = config.search;
+  search.max_risk = std::min(search.max_risk, world.model.max_risk());
   search.contacts.max_tether_length =
       std::min(search.contacts.max_tether_length, world.max_tether_length);
   const RiskStepCosts costs(world.model, world.distance, world.visibility, world.radius);

@@ -20,8 +20,9 @@ namespace {
 
 constexpr double kVoxel = 0.4;  // the staircase's voxel edge (cited-methods §3.5)
 
-std::unique_ptr<RiskElement> default_element(RiskElementKind kind) {
-  return make_risk_element(kind, RiskConfig{}.element(kind).mapping);
+// The paper profile's element: these tests check the worked examples' magnitudes per 0.4 m state.
+std::unique_ptr<RiskElement> paper_element(RiskElementKind kind) {
+  return make_risk_element(kind, risk_profile(RiskProfile::kPaper).element(kind).mapping);
 }
 
 // States at the given voxel offsets (in voxels) from the origin.
@@ -44,7 +45,7 @@ TEST(RiskElementKinds, NamesCategoriesAndUnits) {
     const auto kind = static_cast<RiskElementKind>(i);
     EXPECT_EQ(element_name(kind), names[i]);
     EXPECT_EQ(element_kind_from_name(names[i]), kind);
-    const auto element = default_element(kind);
+    const auto element = paper_element(kind);
     EXPECT_EQ(element->name(), names[i]);
     EXPECT_EQ(element->category(), element_category(kind));
   }
@@ -62,14 +63,14 @@ TEST(RiskElementKinds, NamesCategoriesAndUnits) {
   EXPECT_EQ(category_name(RiskCategory::kAction), "action");
   // History: locale elements read s_i, action elements s_{i−2..i}; the built-in traverse
   // elements read the tether quantities the caller stored in s_i.
-  EXPECT_EQ(default_element(RiskElementKind::kVisibility)->history(), 1U);
-  EXPECT_EQ(default_element(RiskElementKind::kActionLength)->history(), 3U);
-  EXPECT_EQ(default_element(RiskElementKind::kTurn)->history(), 3U);
-  EXPECT_EQ(default_element(RiskElementKind::kContactCount)->history(), 1U);
+  EXPECT_EQ(paper_element(RiskElementKind::kVisibility)->history(), 1U);
+  EXPECT_EQ(paper_element(RiskElementKind::kActionLength)->history(), 3U);
+  EXPECT_EQ(paper_element(RiskElementKind::kTurn)->history(), 3U);
+  EXPECT_EQ(paper_element(RiskElementKind::kContactCount)->history(), 1U);
 }
 
 TEST(ActionLengthElement, DiagonalStepsAreAtLeastSqrt2TimesRiskier) {
-  const auto element = default_element(RiskElementKind::kActionLength);
+  const auto element = paper_element(RiskElementKind::kActionLength);
   const auto orthogonal = path_through({{0, 0, 0}, {1, 0, 0}});
   const auto face_diagonal = path_through({{0, 0, 0}, {1, 1, 0}});
   const auto space_diagonal = path_through({{0, 0, 0}, {1, 1, 1}});
@@ -85,7 +86,7 @@ TEST(ActionLengthElement, DiagonalStepsAreAtLeastSqrt2TimesRiskier) {
 }
 
 TEST(TurnElement, IsLinearInTheHeadingChange) {
-  const auto element = default_element(RiskElementKind::kTurn);
+  const auto element = paper_element(RiskElementKind::kTurn);
   const auto straight = path_through({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}});
   const auto turn_45 = path_through({{0, 0, 0}, {1, 0, 0}, {2, 1, 0}});
   const auto turn_90 = path_through({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}});
@@ -113,7 +114,7 @@ TEST(TurnElement, IsLinearInTheHeadingChange) {
 TEST(TurnElement, MatchesTheArccosineOnRandomActions) {
   Rng rng = make_rng(45);
   std::normal_distribution<double> normal(0.0, 1.0);
-  const auto element = default_element(RiskElementKind::kTurn);
+  const auto element = paper_element(RiskElementKind::kTurn);
   for (int trial = 0; trial < 1000; ++trial) {
     std::vector<RiskState> path(3);
     for (RiskState& state : path) {
@@ -126,9 +127,9 @@ TEST(TurnElement, MatchesTheArccosineOnRandomActions) {
   }
 }
 
-TEST(LocaleElements, DistanceAndVisibilityFollowTheirDefaults) {
-  const auto distance = default_element(RiskElementKind::kObstacleDistance);
-  const auto visibility = default_element(RiskElementKind::kVisibility);
+TEST(LocaleElements, DistanceAndVisibilityFollowThePaperProfile) {
+  const auto distance = paper_element(RiskElementKind::kObstacleDistance);
+  const auto visibility = paper_element(RiskElementKind::kVisibility);
   std::vector<RiskState> state(1);
   state[0].clearance = 0.0;
   EXPECT_EQ(distance->probability(state), 0.04);  // at the inflated boundary
@@ -158,8 +159,8 @@ TEST(LocaleElements, DistanceAndVisibilityFollowTheirDefaults) {
 }
 
 TEST(TraverseElements, TetherAndContactsAreProportional) {
-  const auto tether = default_element(RiskElementKind::kTetherLength);
-  const auto contacts = default_element(RiskElementKind::kContactCount);
+  const auto tether = paper_element(RiskElementKind::kTetherLength);
+  const auto contacts = paper_element(RiskElementKind::kContactCount);
   std::vector<RiskState> state(1);
   state[0].tether_length = 5.0;
   EXPECT_NEAR(tether->probability(state), 0.04, 1e-15);
@@ -172,7 +173,7 @@ TEST(TraverseElements, TetherAndContactsAreProportional) {
 }
 
 TEST(MotionSingularityElement, IsHighNearTheZenith) {
-  const auto singularity = default_element(RiskElementKind::kMotionSingularity);
+  const auto singularity = paper_element(RiskElementKind::kMotionSingularity);
   std::vector<RiskState> state(1);
   const auto at = [&](double elevation_deg) {
     state[0].anchor_elevation = deg_to_rad(elevation_deg);
@@ -190,7 +191,7 @@ TEST(MotionSingularityElement, IsHighNearTheZenith) {
 }
 
 TEST(RiskElement, RefusesEmptyPrefixesAndNaN) {
-  const auto distance = default_element(RiskElementKind::kObstacleDistance);
+  const auto distance = paper_element(RiskElementKind::kObstacleDistance);
   EXPECT_THROW(distance->probability(std::span<const RiskState>{}), std::invalid_argument);
   std::vector<RiskState> state(1);
   state[0].clearance = std::nan("");
@@ -212,7 +213,7 @@ TEST(RiskElement, ExposureCompoundsLocaleAndTraverseRisksOnly) {
   for (const RiskElementKind kind :
        {RiskElementKind::kObstacleDistance, RiskElementKind::kTetherLength,
         RiskElementKind::kContactCount}) {
-    const auto element = default_element(kind);
+    const auto element = paper_element(kind);
     state[0].exposure = 1.0;
     const double calibrated = element->probability(state);
     ASSERT_GT(calibrated, 0.0) << element->name();
@@ -222,7 +223,7 @@ TEST(RiskElement, ExposureCompoundsLocaleAndTraverseRisksOnly) {
     EXPECT_NEAR(1.0 - std::pow(1.0 - quarter, 4.0), calibrated, 1e-15) << element->name();
   }
   // Action elements already scale with the step: exposure leaves them alone.
-  const auto length = default_element(RiskElementKind::kActionLength);
+  const auto length = paper_element(RiskElementKind::kActionLength);
   std::vector<RiskState> step = path_through({Vec3(0, 0, 0), Vec3(1, 0, 0)});
   const double before = length->probability(step);
   step[1].exposure = 0.25;
@@ -236,7 +237,7 @@ TEST(RiskElement, ExposureCompoundsLocaleAndTraverseRisksOnly) {
       1.0);
   for (const double bad : {0.0, -1.0, std::numeric_limits<double>::infinity(), std::nan("")}) {
     state[0].exposure = bad;
-    EXPECT_THROW(default_element(RiskElementKind::kTetherLength)->probability(state),
+    EXPECT_THROW(paper_element(RiskElementKind::kTetherLength)->probability(state),
                  std::invalid_argument)
         << bad;
   }
@@ -259,7 +260,7 @@ TEST(RiskElement, TrailingWindowGivesTheSameProbability) {
     path.push_back(state);
   }
   for (std::size_t i = 0; i < kRiskElementKindCount; ++i) {
-    const auto element = default_element(static_cast<RiskElementKind>(i));
+    const auto element = paper_element(static_cast<RiskElementKind>(i));
     for (std::size_t n = 1; n <= path.size(); ++n) {
       const std::span<const RiskState> prefix(path.data(), n);
       const std::size_t window = std::min(element->history(), n);

@@ -128,8 +128,9 @@ TEST(RiskModel, CustomElementsAndWholePrefixHistory) {
 }
 
 TEST(EvaluatePathRisk, SyntheticStaircaseLikePath) {
-  // Five states on the 0.4 m grid: take-off, two steps along x, a 90° turn up, a diagonal.
-  RiskConfig config;
+  // Five states on the 0.4 m grid: take-off, two steps along x, a 90° turn up, a diagonal, with
+  // the paper profile's magnitudes.
+  RiskConfig config = risk_profile(RiskProfile::kPaper);
   config.motion_singularity.enabled = false;
   const RiskModel model(config);
   std::vector<RiskState> path(5);
@@ -165,6 +166,90 @@ TEST(EvaluatePathRisk, SyntheticStaircaseLikePath) {
   EXPECT_NEAR(risk.risk, 1.0 - survival, 1e-12);
   EXPECT_NEAR(risk.log_survival, std::log(survival), 1e-12);
   EXPECT_EQ(evaluate_path_risk(model, std::vector<RiskState>{}).risk, 0.0);
+}
+
+// A straight flight along +x from straight above the reel (1 m up), `metres` long in steps of
+// `step`, in open space (clearance 1 m, visibility 3 m), the tether straight from the reel.
+std::vector<RiskState> open_flight(const RiskModel& model, double metres, double step) {
+  std::vector<RiskState> path;
+  const auto count = static_cast<int>(std::lround(metres / step));
+  for (int i = 0; i <= count; ++i) {
+    RiskState state;
+    state.position = Vec3(step * i, 0.0, 1.0);
+    state.clearance = 1.0;
+    state.visibility = 3.0;
+    state.tether_length = state.position.norm();
+    state.anchor_elevation = std::atan2(1.0, state.position.x());
+    state.exposure = model.exposure_for_step(step);
+    path.push_back(state);
+  }
+  return path;
+}
+
+TEST(RiskProfiles, NamesAndTheDefault) {
+  for (std::size_t i = 0; i < kRiskProfileCount; ++i) {
+    const auto profile = static_cast<RiskProfile>(i);
+    EXPECT_EQ(risk_profile_from_name(risk_profile_name(profile)), profile);
+  }
+  EXPECT_EQ(risk_profile_name(RiskProfile::kField), "field");
+  EXPECT_EQ(risk_profile_name(RiskProfile::kPaper), "paper");
+  EXPECT_FALSE(risk_profile_from_name("Paper").has_value());
+  EXPECT_FALSE(risk_profile_from_name("default").has_value());
+  // RiskConfig{} and a default RiskModel are the field profile.
+  const RiskConfig field = risk_profile(RiskProfile::kField);
+  const RiskConfig compiled;
+  for (std::size_t i = 0; i < kRiskElementKindCount; ++i) {
+    const auto kind = static_cast<RiskElementKind>(i);
+    EXPECT_EQ(field.element(kind).mapping, compiled.element(kind).mapping);
+    EXPECT_TRUE(field.element(kind).enabled);
+  }
+  EXPECT_EQ(RiskModel().max_risk(), field.max_risk);
+  EXPECT_EQ(RiskModel().calibration_step(), field.calibration_step);
+  const RiskConfig paper = risk_profile(RiskProfile::kPaper);
+  EXPECT_EQ(paper.calibration_step, 0.4);  // the staircase's voxels (§3.5)
+  EXPECT_EQ(paper.max_risk, 0.999);
+  EXPECT_EQ(RiskModel(paper).max_risk(), 0.999);
+  EXPECT_NE(paper.action_length.mapping, field.action_length.mapping);
+  // The cap must be a probability above 0.
+  for (const double bad : {0.0, -0.1, 1.5, std::nan("")}) {
+    RiskConfig config;
+    config.max_risk = bad;
+    EXPECT_THROW(RiskModel{config}, std::invalid_argument) << bad;
+  }
+}
+
+TEST(RiskProfiles, FieldOpenFlightIsSmallAndTheHazardsCostMore) {
+  const RiskModel field;
+  // 10 m of open flight: clearance 1 m or more, visibility 3 m or more, no contact.
+  const double open = evaluate_path_risk(field, open_flight(field, 10.0, 0.1)).risk;
+  EXPECT_LE(open, 0.05);
+  EXPECT_GT(open, 0.0);
+  // Per metre, not per state: the same flight on a 0.4 m grid reads about the same (not
+  // exactly: the start state, in the singularity cone above the reel, stands for one step of
+  // either grid).
+  EXPECT_NEAR(evaluate_path_risk(field, open_flight(field, 10.0, 0.4)).risk, open, 0.15 * open);
+  // One metre level with the anchor (no singularity), 2 m of tether, in open space; then the
+  // same metre with one hazard each: each costs clearly more.
+  const auto metre = [&field](double clearance, double visibility, double tether, int contacts) {
+    std::vector<RiskState> path = open_flight(field, 1.0, 0.1);
+    for (RiskState& state : path) {
+      state.clearance = clearance;
+      state.visibility = visibility;
+      state.tether_length = tether;
+      state.contact_count = contacts;
+      state.anchor_elevation = 0.0;
+    }
+    return evaluate_path_risk(field, path).risk;
+  };
+  const double open_metre = metre(1.0, 3.0, 2.0, 0);
+  EXPECT_NEAR(open_metre, 0.0014, 1e-4);  // 0.001 flying, about 0.0004 for 2 m of tether
+  EXPECT_GT(metre(0.1, 3.0, 2.0, 0), 10.0 * open_metre);  // 0.1 m from an obstacle
+  EXPECT_GT(metre(1.0, 0.5, 2.0, 0), 5.0 * open_metre);   // half a metre of visibility
+  EXPECT_GT(metre(1.0, 3.0, 2.0, 1), 5.0 * open_metre);   // one contact
+  EXPECT_GT(metre(1.0, 3.0, 30.0, 0), 4.0 * open_metre);  // 30 m of tether
+  // The paper profile reads the same open flight as most likely to fail.
+  const RiskModel paper(risk_profile(RiskProfile::kPaper));
+  EXPECT_GT(evaluate_path_risk(paper, open_flight(paper, 10.0, 0.4)).risk, 0.85);
 }
 
 TEST(EvaluatePathRisk, RiskNeverFallsAsThePathGrows) {

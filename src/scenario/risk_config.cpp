@@ -153,10 +153,29 @@ void read_element(const YamlReader& entry, RiskElementKind kind, ElementConfig& 
 }  // namespace
 
 RiskConfig read_risk_config(const YamlReader& node) {
-  node.expect_keys({"calibration_step", "elements"});
+  node.expect_keys({"profile", "calibration_step", "max_risk", "elements"});
   RiskConfig config;
+  if (const std::optional<YamlReader> profile = node.optional("profile")) {
+    const std::string name = profile->text();
+    const std::optional<RiskProfile> kind = risk_profile_from_name(name);
+    if (!kind) {
+      std::string names;
+      for (std::size_t i = 0; i < kRiskProfileCount; ++i) {
+        names += (i == 0 ? "" : ", ");
+        names += risk_profile_name(static_cast<RiskProfile>(i));
+      }
+      profile->fail("unknown risk profile '" + name + "'; the profiles are " + names);
+    }
+    config = risk_profile(*kind);
+  }
   if (const std::optional<YamlReader> step = node.optional("calibration_step")) {
     config.calibration_step = step->positive_number();
+  }
+  if (const std::optional<YamlReader> cap = node.optional("max_risk")) {
+    config.max_risk = read_probability(*cap);
+    if (config.max_risk == 0.0) {
+      cap->fail("must be above 0: a cap of 0 refuses every state with any risk");
+    }
   }
   const std::optional<YamlReader> elements = node.optional("elements");
   if (!elements) {

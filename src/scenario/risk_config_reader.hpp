@@ -7,7 +7,8 @@
 
 namespace tava {
 
-// `node` is the mapping with the key `elements` (the top level of a risk file).
+// `node` is the mapping with the keys `profile`, `calibration_step`, `max_risk` and `elements`
+// (the top level of a risk file): the profile first, the other keys overriding it.
 RiskConfig read_risk_config(const YamlReader& node);
 
 }  // namespace tava

@@ -15,7 +15,7 @@ namespace {
 
 using testing_support::raises_input_error;
 
-const std::string kDefaultFile = std::string(TAVA_SOURCE_DIR) + "/config/risk-default.yaml";
+const std::string kConfigDir = std::string(TAVA_SOURCE_DIR) + "/config/";
 
 ::testing::AssertionResult rejects(const std::string& text, int line,
                                    const std::vector<std::string>& fragments) {
@@ -23,15 +23,57 @@ const std::string kDefaultFile = std::string(TAVA_SOURCE_DIR) + "/config/risk-de
                             fragments);
 }
 
-TEST(RiskConfigFile, ShippedDefaultEqualsTheCompiledDefaults) {
-  const RiskConfig loaded = load_risk_config(kDefaultFile);
-  const RiskConfig compiled;
+void expect_same_config(const RiskConfig& loaded, const RiskConfig& compiled) {
   for (std::size_t i = 0; i < kRiskElementKindCount; ++i) {
     const auto kind = static_cast<RiskElementKind>(i);
     EXPECT_EQ(loaded.element(kind).enabled, compiled.element(kind).enabled) << element_name(kind);
     EXPECT_EQ(loaded.element(kind).mapping, compiled.element(kind).mapping) << element_name(kind);
   }
   EXPECT_EQ(loaded.calibration_step, compiled.calibration_step);
+  EXPECT_EQ(loaded.max_risk, compiled.max_risk);
+}
+
+// Each profile's file writes every key, so it is read from the default (the field profile):
+// the paper file equals the paper profile without naming it.
+TEST(RiskConfigFile, ShippedProfilesEqualTheCompiledOnes) {
+  {
+    SCOPED_TRACE("risk-field.yaml");
+    expect_same_config(load_risk_config(kConfigDir + "risk-field.yaml"), RiskConfig{});
+  }
+  {
+    SCOPED_TRACE("risk-paper.yaml");
+    expect_same_config(load_risk_config(kConfigDir + "risk-paper.yaml"),
+                       risk_profile(RiskProfile::kPaper));
+  }
+}
+
+TEST(RiskConfigFile, AProfileThenOverrides) {
+  SCOPED_TRACE("profile: paper");
+  expect_same_config(parse_risk_config("profile: paper\n", "risk.yaml"),
+                     risk_profile(RiskProfile::kPaper));
+  expect_same_config(parse_risk_config("profile: field\n", "risk.yaml"), RiskConfig{});
+  // The keys beside the profile override it, whatever their order in the file.
+  const RiskConfig tuned = parse_risk_config(
+      "elements:\n"
+      "  contact_count: {enabled: false}\n"
+      "max_risk: 0.9\n"
+      "profile: paper\n",
+      "risk.yaml");
+  const RiskConfig paper = risk_profile(RiskProfile::kPaper);
+  EXPECT_FALSE(tuned.contact_count.enabled);
+  EXPECT_EQ(tuned.max_risk, 0.9);
+  EXPECT_EQ(tuned.turn.mapping, paper.turn.mapping);
+  EXPECT_EQ(tuned.calibration_step, paper.calibration_step);
+  EXPECT_EQ(parse_risk_config("max_risk: 1\n", "risk.yaml").max_risk, 1.0);  // no cap
+}
+
+TEST(RiskConfigFile, RefusesUnknownProfilesAndBadCaps) {
+  EXPECT_TRUE(rejects("elements: {}\nprofile: fast\n", 2,
+                      {"key 'profile'", "unknown risk profile 'fast'", "field, paper"}));
+  EXPECT_TRUE(rejects("profile: [paper]\n", 1, {"key 'profile'"}));
+  EXPECT_TRUE(rejects("max_risk: 0\n", 1, {"key 'max_risk'", "above 0"}));
+  EXPECT_TRUE(rejects("max_risk: 1.5\n", 1, {"key 'max_risk'", "probability"}));
+  EXPECT_TRUE(rejects("max_risk: high\n", 1, {"key 'max_risk'", "number"}));
 }
 
 TEST(RiskConfigFile, ReadsTheCalibrationStepAndRefusesABadOne) {
@@ -135,7 +177,8 @@ TEST(RiskConfigFile, RefusesUnknownElementsAndKeys) {
   EXPECT_TRUE(rejects("elements:\n  contact_counts: {enabled: false}\n", 2,
                       {"did you mean 'contact_count'"}));
   EXPECT_TRUE(
-      rejects("risk: {}\n", 1, {"key 'risk'", "allowed keys here: calibration_step, elements"}));
+      rejects("risk: {}\n", 1,
+              {"key 'risk'", "allowed keys here: profile, calibration_step, max_risk, elements"}));
   // Angles need their unit in the key.
   EXPECT_TRUE(rejects("elements:\n  turn: {proportional: {probability: 0.02, per: 45}}\n", 2,
                       {"elements.turn.proportional.per", "did you mean 'per_deg'"}));

@@ -84,6 +84,26 @@ TEST(ParseScenario, OptionalSectionsTakeDefaults) {
   EXPECT_DOUBLE_EQ(scenario.uav.max_tether_length, UavSpec{}.max_tether_length);
 }
 
+// A scenario's risk section picks a profile and overrides parts of it; without one it plans
+// with the default, the field profile.
+TEST(ParseScenario, RiskSelectsAProfileWithOverrides) {
+  EXPECT_EQ(parse_scenario(kValidScenario, "test.yaml").risk.max_risk, RiskConfig{}.max_risk);
+  const Scenario paper = parse_scenario(kValidScenario +
+                                            "risk:\n"
+                                            "  profile: paper\n"
+                                            "  max_risk: 0.99\n"
+                                            "  elements: {contact_count: {enabled: false}}\n",
+                                        "test.yaml");
+  const RiskConfig profile = risk_profile(RiskProfile::kPaper);
+  EXPECT_EQ(paper.risk.calibration_step, profile.calibration_step);
+  EXPECT_EQ(paper.risk.action_length.mapping, profile.action_length.mapping);
+  EXPECT_EQ(paper.risk.max_risk, 0.99);
+  EXPECT_FALSE(paper.risk.contact_count.enabled);
+  EXPECT_TRUE(rejects(kValidScenario + "risk:\n  profile: papr\n", 25,
+                      {"key 'risk.profile'", "unknown risk profile 'papr'", "field, paper"}));
+  EXPECT_TRUE(rejects(kValidScenario + "risk: {max_risk: 0}\n", 24, {"key 'risk.max_risk'"}));
+}
+
 TEST(ParseScenario, ResolvesMapFilesAgainstTheScenarioFolder) {
   const std::string text =
       with_line(13, "    - {name: rubble, file: {path: scans/Rubble.PCD, offset: [1, 2, 3]}}");

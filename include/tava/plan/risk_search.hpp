@@ -49,7 +49,9 @@ class StepCostModel {
 struct RiskSearchConfig {
   bool traverse_aware = true;     // carry the tether label; false: a straight tether from the reel
   ContactPlannerConfig contacts;  // graze tolerance, offset, max contacts, max tether length
-  double max_risk = 0.999;        // states whose path risk would exceed this are not expanded
+  // The risk cap: no step is taken whose path risk would exceed it (RiskField::capped_steps
+  // counts those refused); 1: no cap. plan_task lowers it to the risk model's max_risk.
+  double max_risk = 1.0;
   // Called once per voxel when its minimum cost, -log(1 - risk), is settled (the first of its
   // components is popped; none is cheaper). Returning false stops the search: it still
   // expands the components of that same cost, so ties resolve as in the full field, and then
@@ -87,6 +89,9 @@ class RiskField {
   std::size_t expanded_count() const { return expanded_; }
   std::size_t reached_voxel_count() const { return reached_; }
   std::size_t anchor_count() const { return anchors_.size(); }  // distinct contact stacks
+  // Steps the search refused because their path risk would exceed max_risk, where they
+  // would have improved their target: nonzero when the cap, not only the tether, bounds it.
+  std::size_t capped_steps() const { return capped_; }
 
   // The search's label tree: an anchor and the anchor below it (a persistent contact stack).
   struct AnchorNode {
@@ -110,6 +115,7 @@ class RiskField {
   std::vector<AnchorNode> anchors_;
   std::size_t expanded_ = 0;
   std::size_t reached_ = 0;  // voxels settled (every reached voxel is, in the end)
+  std::size_t capped_ = 0;
 };
 
 // Computes the min-risk field from `start` over the voxels `free` leaves open (the map

@@ -1,12 +1,14 @@
 // A risk model: the risk elements in use, each with its probability mapping, built from a
-// RiskConfig (config/risk-default.yaml documents the same defaults with their sources).
+// RiskConfig (config/risk-field.yaml and config/risk-paper.yaml document the two profiles).
 #pragma once
 
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tava/core/angles.hpp"
@@ -20,42 +22,54 @@ struct ElementConfig {
   ProbabilityMapping mapping;  // quantity (the element's unit, radians for angles) → probability
 };
 
-// One entry per built-in element. The papers publish no constants (cited-methods §3.3), only the
-// magnitudes of their examples; each default reproduces those magnitudes, as noted. [I] marks a
-// choice of ours where nothing is published.
+// One entry per built-in element. The member defaults are the field profile (RiskProfile::kField,
+// config/risk-field.yaml, which gives the reason for every constant): hazards per metre of
+// flight, chosen so that open flight reads small and the risk gathers where clearance,
+// visibility, the tether and its contacts put it. The papers publish no constants, only the
+// magnitudes of their worked examples; the paper profile (risk_profile(RiskProfile::kPaper),
+// config/risk-paper.yaml) reproduces those.
 struct RiskConfig {
-  // Clearance, m. §3.3 and the staircase tables (§3.5) show 0.01–0.04 per state: 0.04 at the
-  // inflated obstacles' boundary, falling linearly to 0.01 at 1.2 m (three 0.4 m voxels) [I].
+  // Clearance, m: 0.02 per metre at the inflated obstacles' boundary, falling to 0 at 1 m.
   ElementConfig obstacle_distance{true,
-                                  TrapezoidMapping{.c = 0.0, .d = 1.2, .peak = 0.04, .base = 0.01}};
-  // Mean isovist length, m. The staircase tables show 0–0.04: 0.04 at 1 m or less, falling to 0
-  // at 3 m (the open centre of a 6 m wide stairwell) [I].
-  ElementConfig visibility{true, TrapezoidMapping{.c = 1.0, .d = 3.0, .peak = 0.04, .base = 0.0}};
-  // |a_i|, m. The staircase tables give 0.04 for an orthogonal 0.4 m step (and 0.05–0.06 for
-  // longer ones); proportional, so a diagonal is √2 (a space diagonal √3) times riskier, as §3.2
-  // asks ("at least √2").
-  ElementConfig action_length{true, ProportionalMapping::through(0.04, 0.4)};
-  // Turn angle, rad. §3.3: 0.02 for a 45° and 0.04 for a 90° heading change. The staircase
-  // tables print 0.05 for their turns, whose angles are not published (0.05 is a 112.5° turn
-  // here); we keep the only published angle-to-risk pair.
-  ElementConfig turn{true, ProportionalMapping::through(0.02, deg_to_rad(45.0))};
-  // Static + effective tether length, m. The staircase tables rise from 0.01 at take-off to 0.04
-  // at the viewpoints, about 5 m of tether from the reel: 0.04 per 5 m, proportional (§3.3).
-  ElementConfig tether_length{true, ProportionalMapping::through(0.04, 5.0)};
-  // Number of tether contacts. Table 3.1: 0.03 per state with one contact; proportional (§3.3).
-  ElementConfig contact_count{true, ProportionalMapping::through(0.03, 1.0)};
-  // Elevation above the active anchor, rad. Not published: the staircase flights used position
-  // control to avoid the singularity (§3.5). 0 below 70°, rising to 0.1 at 85° and above [I].
+                                  TrapezoidMapping{.c = 0.0, .d = 1.0, .peak = 0.02, .base = 0.0}};
+  // Mean isovist length, m: 0.01 per metre in 1 m of free space or less, 0 from 3 m.
+  ElementConfig visibility{true, TrapezoidMapping{.c = 1.0, .d = 3.0, .peak = 0.01, .base = 0.0}};
+  // |a_i|, m: 0.001 per metre flown; proportional, so a diagonal is √2 (√3) times riskier.
+  ElementConfig action_length{true, ProportionalMapping::through(0.001, 1.0)};
+  // Turn angle, rad: 0.0005 per 45° (a 90° turn costs as much as 1 m of open flight).
+  ElementConfig turn{true, ProportionalMapping::through(0.0005, deg_to_rad(45.0))};
+  // Static + effective tether length, m: 0.002 per metre flown for every 10 m paid out.
+  ElementConfig tether_length{true, ProportionalMapping::through(0.002, 10.0)};
+  // Number of tether contacts: 0.01 per metre flown for each contact.
+  ElementConfig contact_count{true, ProportionalMapping::through(0.01, 1.0)};
+  // Elevation above the active anchor, rad: 0 below 70°, rising to 0.02 per metre from 85°.
   ElementConfig motion_singularity{
       true,
-      TrapezoidMapping{.a = deg_to_rad(70.0), .b = deg_to_rad(85.0), .peak = 0.1, .base = 0.0}};
-  // The step, m, that the per-state constants above describe: the staircase's 0.4 m voxels
-  // (§3.5). On a grid of resolution h each state has exposure h / calibration_step (RiskState).
-  double calibration_step = 0.4;
+      TrapezoidMapping{.a = deg_to_rad(70.0), .b = deg_to_rad(85.0), .peak = 0.02, .base = 0.0}};
+  // The step, m, that the per-state constants above describe: on a grid of resolution h each
+  // state has exposure h / calibration_step (RiskState). 1 m: the constants are per metre.
+  double calibration_step = 1.0;
+  // The risk cap: the planner expands no state whose path risk would exceed it (a probability
+  // in (0, 1]; 1: no cap). A flight more likely to fail than not is no plan.
+  double max_risk = 0.5;
 
   ElementConfig& element(RiskElementKind kind);
   const ElementConfig& element(RiskElementKind kind) const;
 };
+
+// The named sets of constants a risk configuration starts from (docs/architecture.md, "Risk
+// profiles").
+enum class RiskProfile {
+  kField,  // the default, RiskConfig{}: readable hazards per metre (config/risk-field.yaml)
+  kPaper,  // the paper's per-state magnitudes, Table 3.1 and the staircase tables
+           // (config/risk-paper.yaml)
+};
+inline constexpr std::size_t kRiskProfileCount = 2;
+
+std::string_view risk_profile_name(RiskProfile profile);  // "field", "paper"
+std::optional<RiskProfile> risk_profile_from_name(std::string_view name);
+// The profile's configuration: every element, the calibration step and the cap.
+RiskConfig risk_profile(RiskProfile profile);
 
 class RiskModel {
  public:
@@ -63,12 +77,14 @@ class RiskModel {
   explicit RiskModel(const RiskConfig& config = {});
   // Any elements (none may be null), in the order given; calibrated on `calibration_step`.
   explicit RiskModel(std::vector<std::unique_ptr<RiskElement>> elements,
-                     double calibration_step = RiskConfig{}.calibration_step);
+                     double calibration_step = RiskConfig{}.calibration_step,
+                     double max_risk = RiskConfig{}.max_risk);
 
   std::size_t element_count() const { return elements_.size(); }
   const RiskElement& element(std::size_t index) const { return *elements_.at(index); }
   std::vector<std::string> element_names() const;
   double calibration_step() const { return calibration_step_; }
+  double max_risk() const { return max_risk_; }  // RiskConfig::max_risk
   // The exposure of a state of a grid with this resolution (RiskState::exposure).
   double exposure_for_step(double step) const { return step / calibration_step_; }
   // Indices of the elements of one category, in model order.
@@ -87,6 +103,7 @@ class RiskModel {
   std::vector<std::unique_ptr<RiskElement>> elements_;
   std::array<std::vector<std::size_t>, 3> by_category_;
   double calibration_step_ = RiskConfig{}.calibration_step;
+  double max_risk_ = RiskConfig{}.max_risk;
 };
 
 }  // namespace tava

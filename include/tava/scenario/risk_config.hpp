@@ -1,6 +1,7 @@
-// Reading a risk configuration (the elements in use and their probability mappings) from YAML.
-// The format is docs/formats.md, "Risk configuration"; config/risk-default.yaml holds the
-// defaults of RiskConfig with the source of every constant.
+// Reading a risk configuration (a profile, the elements in use and their probability mappings,
+// the risk cap) from YAML. The format is docs/formats.md, "Risk configuration";
+// config/risk-field.yaml (the default) and config/risk-paper.yaml hold the two profiles with the
+// reason for every constant.
 #pragma once
 
 #include <string>
@@ -9,9 +10,10 @@
 
 namespace tava {
 
-// Parses and validates a risk configuration file. Unknown keys or element names, wrong types,
-// probabilities outside [0, 1], unsorted tables or corners are InputError with the file, line
-// and key. An element the file leaves out keeps its default (RiskConfig{}).
+// Parses and validates a risk configuration file. Unknown keys, profiles or element names,
+// wrong types, probabilities outside [0, 1], unsorted tables or corners are InputError with the
+// file, line and key. What the file leaves out keeps the value of its `profile` (RiskConfig{},
+// the field profile, when it names none).
 RiskConfig load_risk_config(const std::string& path);
 // The same from text in memory; `source` names it in errors.
 RiskConfig parse_risk_config(const std::string& text, const std::string& source);

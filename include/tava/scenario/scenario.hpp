@@ -89,7 +89,7 @@ struct Scenario {
   UavSpec uav;
   std::vector<TaskSpec> tasks;
   std::optional<ViewpointStudySpec> viewpoint_study;  // none: viewpoints cannot be valued
-  RiskConfig risk;  // the risk elements and their mappings; defaults: config/risk-default.yaml
+  RiskConfig risk;  // the risk profile, elements and cap; default: config/risk-field.yaml
 
   // The task with this name, or nullptr.
   const TaskSpec* find_task(const std::string& task_name) const;

@@ -1,6 +1,7 @@
-# The default risk configuration: the seven risk elements of the tethered UAV and the functions
-# that map each element's quantity to the probability that it makes the UAV fail at a state.
-# The path risk is risk(P) = 1 - prod_i prod_k (1 - r_k) (cited-methods.md §3.1, Eq 3.7).
+# The paper profile (`profile: paper`): the seven risk elements of the tethered UAV with the
+# constants that reproduce the magnitudes of the paper's worked examples, and the functions that
+# map each element's quantity to the probability that it makes the UAV fail at a state. The path
+# risk is risk(P) = 1 - prod_i prod_k (1 - r_k) (cited-methods.md §3.1, Eq 3.7).
 #
 # The papers publish no constants, only the shapes (§3.3: proportional for action length, turn,
 # tether length and contacts; a fuzzy membership converted proportionally for distance and
@@ -8,9 +9,16 @@
 # per-state tables). Each constant below reproduces one of those magnitudes, as its comment
 # says; [I] marks our own choice where nothing is published.
 #
-# These values equal the defaults compiled into tava (RiskConfig in
-# include/tava/risk/risk_model.hpp); a test keeps the two in step. Format: docs/formats.md,
-# "Risk configuration". Angles are in degrees (keys ending in _deg), lengths in metres.
+# What these magnitudes mean for a flight: every 0.4 m state carries at least 0.05 (a step and
+# the distance element's floor) plus 0.008 per metre of tether, so in open space 2.8 m of flight
+# already reads about 0.4 and 19 m about 0.998 (docs/architecture.md, "Risk profiles"). They
+# reproduce the paper's figures, not a failure rate; the default is the field profile
+# (config/risk-field.yaml).
+#
+# These values equal the paper profile compiled into tava (risk_profile(RiskProfile::kPaper) in
+# src/risk/risk_model.cpp); a test keeps the two in step. Every key is written, so this file
+# means the same whichever profile a reader starts from. Format: docs/formats.md, "Risk
+# configuration". Angles are in degrees (keys ending in _deg), lengths in metres.
 
 # The step, metres, that the per-state constants below describe: the staircase's 0.4 m voxels
 # (§3.5). On a grid of resolution h a state stands for h / calibration_step calibrated states:
@@ -18,6 +26,11 @@
 # metre of flight, so a finer grid does not make the same flight riskier. Action elements are
 # left alone: action length already scales with the step, and a turn is an event.
 calibration_step: 0.4
+
+# The risk cap: the planner takes no step whose path risk would exceed it. At these magnitudes
+# it only prunes hopeless states; a plan it stops says so ("the risk cap max_risk=0.999 limits
+# the plan: ...").
+max_risk: 0.999
 
 elements:
   # Locale: clearance, the distance from the UAV's surface to the closest obstacle (its centre's
