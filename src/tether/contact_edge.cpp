@@ -9,38 +9,67 @@ std::optional<ContactEdge> contact_edge_in(const VoxelMap& map, const ContactPoi
   const GridGeometry& grid = map.geometry();
   const double resolution = grid.resolution;
   const Vec3 relative = (contact.point - grid.origin) / resolution;
-  Index3 solid;
-  Index3 outside;
-  int edge_axis = -1;
-  int near_faces = 0;
+  // Per axis: whether the contact lies near a voxel plane, and the cube it grazes (solid) and
+  // the free cube it lies in (outside) should that plane be a face of the object.
+  Index3 face_solid;
+  Index3 face_outside;
+  Index3 inside;
+  bool near_plane[3];
+  int near_count = 0;
   for (int axis = 0; axis < 3; ++axis) {
     const double plane = std::round(relative[axis]);
-    if (std::abs(relative[axis] - plane) < face_tolerance) {
-      ++near_faces;
-      const int side = relative[axis] > plane ? 1 : -1;
-      solid[axis] = static_cast<int>(plane) - (side > 0 ? 1 : 0);
-      outside[axis] = solid[axis] + side;
-    } else {
-      edge_axis = axis;
-      solid[axis] = static_cast<int>(std::floor(relative[axis]));
-      outside[axis] = solid[axis];
+    near_plane[axis] = std::abs(relative[axis] - plane) < face_tolerance;
+    near_count += near_plane[axis] ? 1 : 0;
+    const int side = relative[axis] > plane ? 1 : -1;
+    face_solid[axis] = static_cast<int>(plane) - (side > 0 ? 1 : 0);
+    face_outside[axis] = face_solid[axis] + side;
+    inside[axis] = static_cast<int>(std::floor(relative[axis]));
+  }
+  // The edge runs along `edge_axis`; the other two axes are faces.
+  const auto cubes_for = [&](int edge_axis, Index3& solid, Index3& outside) {
+    for (int axis = 0; axis < 3; ++axis) {
+      solid[axis] = axis == edge_axis ? inside[axis] : face_solid[axis];
+      outside[axis] = axis == edge_axis ? inside[axis] : face_outside[axis];
     }
-  }
-  if (near_faces != 2) {
-    return std::nullopt;
-  }
-  const auto on_edge = [&](int step) {
+  };
+  const auto on_edge = [&](int edge_axis, const Index3& solid, const Index3& outside, int step) {
     const Index3 along = Index3::Unit(edge_axis) * step;
     return grid.contains(solid + along) && map.object_at(solid + along) == contact.object &&
            !map.occupied_or_outside_free(outside + along);
   };
-  if (!on_edge(0)) {
+  // Near two planes: the third axis is the edge's. Near three, the contact may still lie on
+  // an edge that happens to pass within the tolerance of a plane across it (a vertical edge at
+  // any height is 1 cm from a horizontal plane one time in five on a 0.1 m grid): that axis
+  // is the edge's when the object goes on across the plane, and exactly one may. A corner,
+  // where the object ends at all three planes, has none.
+  int edge_axis = -1;
+  if (near_count == 2) {
+    for (int axis = 0; axis < 3; ++axis) {
+      if (!near_plane[axis]) edge_axis = axis;
+    }
+  } else if (near_count == 3) {
+    for (int axis = 0; axis < 3; ++axis) {
+      Index3 solid;
+      Index3 outside;
+      cubes_for(axis, solid, outside);
+      if (!on_edge(axis, solid, outside, 0)) continue;
+      if (edge_axis >= 0) return std::nullopt;  // two edges meet here: no single one
+      edge_axis = axis;
+    }
+  }
+  if (edge_axis < 0) {
+    return std::nullopt;
+  }
+  Index3 solid;
+  Index3 outside;
+  cubes_for(edge_axis, solid, outside);
+  if (!on_edge(edge_axis, solid, outside, 0)) {
     return std::nullopt;
   }
   int first = 0;
-  while (on_edge(first - 1)) --first;
+  while (on_edge(edge_axis, solid, outside, first - 1)) --first;
   int last = 0;
-  while (on_edge(last + 1)) ++last;
+  while (on_edge(edge_axis, solid, outside, last + 1)) ++last;
   ContactEdge edge{contact.point, contact.point};
   edge.low[edge_axis] = grid.origin[edge_axis] + (solid[edge_axis] + first) * resolution;
   edge.high[edge_axis] = grid.origin[edge_axis] + (solid[edge_axis] + last + 1) * resolution;

@@ -31,12 +31,35 @@ TEST(ContactEdge, AContactBesideAVerticalEdgeSlidesAlongTheWholeEdge) {
   EXPECT_TRUE(top->high.isApprox(Vec3(1.0, 1.002, 1.502)));
 }
 
+TEST(ContactEdge, AnEdgeContactNearAPlaneAcrossTheEdgeStillSlides) {
+  // A vertical edge crosses a horizontal voxel plane every 0.1 m: a contact that happens to lie
+  // within the face tolerance of one (0.73 and 0.695 below: 5 mm either side of 0.7) is near
+  // three planes, yet on the edge, for the box goes on above and below it.
+  const BoxMap world;
+  for (const double z : {0.695, 0.705, 1.495, 0.005}) {
+    const std::optional<ContactEdge> edge =
+        contact_edge_in(world.map, ContactPoint{Vec3(0.498, 0.498, z), world.box});
+    ASSERT_TRUE(edge.has_value()) << z;
+    EXPECT_TRUE(edge->low.isApprox(Vec3(0.498, 0.498, 0.0))) << z;
+    EXPECT_TRUE(edge->high.isApprox(Vec3(0.498, 0.498, 1.5))) << z;
+  }
+  // The same along a horizontal edge of the top, near a vertical plane across it.
+  const std::optional<ContactEdge> top =
+      contact_edge_in(world.map, ContactPoint{Vec3(0.804, 1.002, 1.502), world.box});
+  ASSERT_TRUE(top.has_value());
+  EXPECT_TRUE(top->low.isApprox(Vec3(0.5, 1.002, 1.502)));
+  EXPECT_TRUE(top->high.isApprox(Vec3(1.0, 1.002, 1.502)));
+}
+
 TEST(ContactEdge, FacesCornersAndOtherObjectsHaveNoEdge) {
   const BoxMap world;
   EXPECT_FALSE(contact_edge_in(world.map, {Vec3(0.498, 0.73, 0.73), world.box}));    // a face
   EXPECT_FALSE(contact_edge_in(world.map, {Vec3(0.498, 0.498, 1.502), world.box}));  // a corner
   EXPECT_FALSE(contact_edge_in(world.map, {Vec3(0.498, 0.498, 0.73), kFreeSpace}));  // not it
   EXPECT_FALSE(contact_edge_in(world.map, {Vec3(1.3, 1.3, 0.73), world.box}));       // in air
+  // Corners at the bottom (the box stands on the grid's floor) and at the far top.
+  EXPECT_FALSE(contact_edge_in(world.map, {Vec3(1.002, 1.002, 1.502), world.box}));
+  EXPECT_FALSE(contact_edge_in(world.map, {Vec3(0.498, 1.002, 1.502), world.box}));
 }
 
 }  // namespace
