@@ -13,7 +13,10 @@ def main(path: str) -> None:
         report = json.load(handle)
     print(f"\n== tava assist: {report['scenario']}, tasks {', '.join(report['tasks'])}, "
           f"seed {report['seed']}")
-    print(f"outcome     {report['outcome']}" + (f" ({report['reason']})" if report["reason"] else ""))
+    outcome = report["outcome"]
+    if report["mission_outcome"] != outcome:  # unsafe: the executive's own outcome beside it
+        outcome += f", the executive's {report['mission_outcome']}"
+    print(f"outcome     {outcome}" + (f" ({report['reason']})" if report["reason"] else ""))
     print(f"served      {', '.join(report['tasks_served']) or 'none'}; landed on the platform: "
           f"{'yes' if report['landed'] else 'no'}")
     for plan in report["plans"]:

@@ -45,7 +45,8 @@ def fly(tava, work, index, scenario, arguments):
     command = [str(tava), "--quiet", "assist", "--scenario",
                str(ROOT / "scenarios" / f"{scenario}.yaml"), *arguments, "--out", str(out)]
     done = subprocess.run(command, capture_output=True, text=True, check=False)
-    if done.returncode not in (0, 4):
+    # 4: a task had no safe plan; 5: unsafe (tabulated, then the script fails).
+    if done.returncode not in (0, 4, 5):
         sys.exit(f"{' '.join(command)}: exit {done.returncode}\n{done.stderr}")
     return json.loads(out.read_text(encoding="utf-8"))
 
@@ -87,9 +88,12 @@ def main():
              "| run | what it stands for | outcome | tasks | risk | waypoints | contacts | "
              "cross-track (m) | collisions | closest (m) | contacts formed | landed | flown |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    unsafe = []
     for index, (name, scenario, extra, purpose) in enumerate(RUNS):
         print(f"flying {name}", file=sys.stderr, flush=True)
         report = fly(arguments.tava, arguments.work, index, scenario, extra)
+        if report["outcome"] == "unsafe":
+            unsafe.append(name)
         lines.append(row(name, purpose, report))
         if report["reason"]:
             lines.append(f"| | reason: {report['reason']} | | | | | | | | | | | |")
@@ -108,6 +112,8 @@ def main():
             print(f"flying {name}, seed {seed}", file=sys.stderr, flush=True)
             report = fly(arguments.tava, arguments.work, f"seed-{seed}-{scenario}", scenario,
                          [*extra, "--seed", str(seed)])
+            if report["outcome"] == "unsafe":
+                unsafe.append(f"{name}, seed {seed}")
             worst = max(leg["localization_error_m"]["max"] for leg in report["legs"])
             lines.append(f"| {name} | {seed} | {report['outcome']} | {report['collisions']} | "
                          f"{closest(report)} | {report['clearance']['below_tolerance_s']:.1f} | "
@@ -117,6 +123,8 @@ def main():
     write_section(arguments.out, section, BEGIN, END)
     print(section)
     print(f"wrote {arguments.out}", file=sys.stderr)
+    if unsafe:
+        sys.exit(f"unsafe missions: {'; '.join(unsafe)}")
 
 
 if __name__ == "__main__":

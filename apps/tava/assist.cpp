@@ -3,7 +3,9 @@
 // takes off, plans to the best viewpoint of each task in turn (risk-aware, with tether contacts),
 // flies there on tether-based localization alone, holds with the camera on the task, returns along
 // the flown path and lands; faults (lost telemetry, collision risk, the tether's limit) make it
-// hold, return and land. The report says what happened, against the simulator's ground truth.
+// hold, return and land. The report says what happened, against the simulator's ground truth:
+// a mission in which the airframe touched an obstacle or the tether wrapped an object that
+// forbids it is "unsafe" (exit 5), whatever the executive made of it.
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
@@ -183,12 +185,13 @@ nlohmann::json leg_json(const MissionLegReport& leg, const LegRecord& record) {
 }
 
 MissionFigureInput figure_of(const LoadedMap& loaded, const InflatedMask& inflated,
-                             const MissionReport& report, const std::vector<LegRecord>& records) {
+                             const MissionReport& report, const char* outcome,
+                             const std::vector<LegRecord>& records) {
   MissionFigureInput figure;
   figure.map = &loaded.map;
   figure.inflated = &inflated;
   figure.reel = loaded.scenario.ugv.reel_position();
-  figure.title = fmt::format("{}: mission {}", loaded.scenario.name, to_string(report.outcome));
+  figure.title = fmt::format("{}: mission {}", loaded.scenario.name, outcome);
   for (std::size_t n = 0; n < report.legs.size(); ++n) {
     const MissionLegReport& leg = report.legs[n];
     if (!leg.planned) continue;
@@ -259,14 +262,18 @@ int run_assist(const AssistOptions& options) {
   const MissionReport report =
       mission.run(options.tasks,
                   [&](std::size_t leg, const Telemetry& telemetry, const FollowerStatus& status) {
-                    if (leg == kNoLeg) return;
                     trace.add(telemetry, status, sim);
+                    // Holds after a fault count; take-off and landing pass the platform by
+                    // design (the simulator does not count their touches either).
+                    if (sim.state() == FlightState::kFlying) {
+                      clearance.add(sim, sim.telemetry_period());
+                    }
+                    if (leg == kNoLeg) return;
                     if (records.size() <= leg) records.resize(leg + 1);
                     LegRecord& record = records[leg];
                     const Vec3& truth = sim.true_position();
                     record.trajectory.push_back(truth);
                     record.tether = sim.tether_polyline();
-                    clearance.add(sim, sim.telemetry_period());
                     if (status.waypoint >= 1 && !status.finished) {
                       record.localization.add((status.estimate - truth).norm());
                     }
@@ -290,7 +297,16 @@ int run_assist(const AssistOptions& options) {
   for (const MissionLogEntry& entry : report.log) {
     log.push_back({{"time_s", entry.time}, {"what", entry.what}});
   }
-  const std::size_t collisions = count_events(sim, SimEvent::Kind::kCollision);
+  MissionSafety safety;
+  for (const SimEvent& event : sim.events()) {
+    if (event.kind == SimEvent::Kind::kCollision) safety.collisions.push_back(event.object);
+    if (event.kind == SimEvent::Kind::kForbiddenContact) {
+      safety.forbidden_contacts.push_back(event.object);
+    }
+  }
+  const char* outcome = reported_outcome(report.outcome, safety);
+  std::string reason = safety.reason();
+  if (!report.reason.empty()) reason += (reason.empty() ? "" : "; ") + report.reason;
   nlohmann::json result = {
       {"scenario", scenario.name},
       {"tasks", options.tasks},
@@ -298,18 +314,19 @@ int run_assist(const AssistOptions& options) {
       {"primitive", options.flight.primitive == PrimitiveKind::kPosition ? "position" : "velocity"},
       {"localization", localization_name(options.flight.localization)},
       {"wander_radius_m", options.flight.wander_radius},
-      {"outcome", to_string(report.outcome)},
-      {"reason", report.reason},
+      {"outcome", outcome},
+      {"mission_outcome", to_string(report.outcome)},
+      {"reason", reason},
       {"landed", report.landed},
       {"tasks_served", report.tasks_served},
       {"legs", legs},
       {"log", log},
-      {"collisions", collisions},
+      {"collisions", safety.collisions.size()},
       {"clearance", clearance.json()},
       {"contacts",
        {{"formed", count_events(sim, SimEvent::Kind::kContactFormed)},
         {"released", count_events(sim, SimEvent::Kind::kContactReleased)},
-        {"forbidden", count_events(sim, SimEvent::Kind::kForbiddenContact)}}},
+        {"forbidden", safety.forbidden_contacts.size()}}},
       {"telemetry_samples_lost", vehicle.samples_lost()},
       {"events", events_json(sim)},
       {"plans", planner.plans()},
@@ -322,20 +339,23 @@ int run_assist(const AssistOptions& options) {
         {"total", milliseconds_since(clock)}}},
   };
   if (!options.figure.empty()) {
-    write_text(render_mission_figure(figure_of(loaded, setup.inflated(), report, records)),
+    write_text(render_mission_figure(figure_of(loaded, setup.inflated(), report, outcome, records)),
                options.figure);
     result["figure"] = options.figure;
   }
   write_json(result, options.out);
   spdlog::info(
-      "mission {}: {} of {} tasks served, {} legs, {} collisions, landed: {}; {:.0f} s "
-      "flown in {:.0f} ms",
-      to_string(report.outcome), report.tasks_served.size(), options.tasks.size(),
-      report.legs.size(), collisions, report.landed ? "yes" : "no", sim.time(),
-      milliseconds_since(clock));
-  if (!report.reason.empty()) spdlog::warn("{}", report.reason);
-  // A task without a safe plan is "no feasible answer"; a fault the mission handled is not.
-  return report.outcome == MissionOutcome::kPartial ? 4 : 0;
+      "mission {}{}: {} of {} tasks served, {} legs, {} collisions, {} forbidden contacts, "
+      "{:.1f} s inside the {:.2f} m flight tolerance, landed: {}; {:.0f} s flown in {:.0f} ms",
+      outcome, safety.unsafe() ? fmt::format(" (executive: {})", to_string(report.outcome)) : "",
+      report.tasks_served.size(), options.tasks.size(), report.legs.size(),
+      safety.collisions.size(), safety.forbidden_contacts.size(), clearance.below_tolerance_s(),
+      radius, report.landed ? "yes" : "no", sim.time(), milliseconds_since(clock));
+  if (!reason.empty()) spdlog::warn("{}", reason);
+  // Unsafe is the worst: the flight touched what it must not. A task without a safe plan is
+  // "no feasible answer"; a fault the mission handled is neither.
+  if (safety.unsafe()) return static_cast<int>(ExitCode::kUnsafe);
+  return report.outcome == MissionOutcome::kPartial ? static_cast<int>(ExitCode::kInfeasible) : 0;
 }
 
 }  // namespace

@@ -52,6 +52,7 @@ TEST_F(CliTest, AssistServesATaskSequenceThenReturnsAndLands) {
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const nlohmann::json json = nlohmann::json::parse(result.out);
   EXPECT_EQ(json["outcome"], "completed") << json["reason"];
+  EXPECT_EQ(json["mission_outcome"], "completed");
   EXPECT_TRUE(json["landed"].get<bool>());
   EXPECT_EQ(json["tasks_served"], nlohmann::json::array({"inspect", "lift"}));
   ASSERT_GE(json["legs"].size(), 3U);
@@ -69,12 +70,42 @@ TEST_F(CliTest, AssistServesATaskSequenceThenReturnsAndLands) {
   }
   EXPECT_EQ(json["collisions"], 0);
   EXPECT_EQ(json["contacts"]["forbidden"], 0);
+  EXPECT_GE(json["clearance"]["below_tolerance_s"].get<double>(), 0.0);
+  EXPECT_NE(result.err.find("mission completed: 2 of 2 tasks served"), std::string::npos)
+      << result.err;
+  EXPECT_NE(result.err.find("0 collisions, 0 forbidden contacts"), std::string::npos) << result.err;
   EXPECT_EQ(json["events"].back()["kind"], "landed");
   EXPECT_NE(read_file(figure).find("</svg>"), std::string::npos);
   // Deterministic for a seed.
   const CommandResult again = tava(command);
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(nlohmann::json::parse(again.out)["log"], json["log"]);
+}
+
+TEST_F(CliTest, AMissionThatTouchesAnObstacleIsUnsafeWhateverTheExecutiveMadeOfIt) {
+  // Hover wander of 0.3 m per axis beside the pillar, with 0.2 m between the airframe and the
+  // flight tolerance: the airframe touches it.
+  const std::string scenario = write("room.yaml", room()).string();
+  const CommandResult result = tava("assist --scenario " + scenario +
+                                    " --task inspect --viewpoint 2.9,2.0,1.4 --hold 3 "
+                                    "--hover-wander 0.3 --seed 1");
+  ASSERT_EQ(result.exit_code, 5) << result.err;
+  const nlohmann::json json = nlohmann::json::parse(result.out);
+  EXPECT_EQ(json["outcome"], "unsafe");
+  const std::string executive = json["mission_outcome"];
+  EXPECT_NE(executive, "unsafe");
+  EXPECT_TRUE(json["landed"].get<bool>());
+  const int collisions = json["collisions"].get<int>();
+  EXPECT_GT(collisions, 0);
+  // The reason counts them and names what was touched, then gives the executive's own reason.
+  const std::string reason = json["reason"];
+  EXPECT_EQ(reason.rfind(std::to_string(collisions) + " collision", 0), 0U) << reason;
+  EXPECT_NE(reason.find("(pillar)"), std::string::npos) << reason;
+  EXPECT_GT(json["clearance"]["below_tolerance_s"].get<double>(), 0.0);
+  EXPECT_NE(result.err.find("mission unsafe (executive: " + executive + ")"), std::string::npos)
+      << result.err;
+  EXPECT_NE(result.err.find("s inside the 0.20 m flight tolerance"), std::string::npos)
+      << result.err;
 }
 
 TEST_F(CliTest, AssistReturnsAndLandsWhenTelemetryIsLost) {
@@ -85,6 +116,7 @@ TEST_F(CliTest, AssistReturnsAndLandsWhenTelemetryIsLost) {
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const nlohmann::json json = nlohmann::json::parse(result.out);
   EXPECT_EQ(json["outcome"], "returned_on_fault");
+  EXPECT_EQ(json["mission_outcome"], "returned_on_fault");
   EXPECT_NE(json["reason"].get<std::string>().find("inputs bad"), std::string::npos)
       << json["reason"];
   EXPECT_TRUE(json["landed"].get<bool>());

@@ -66,6 +66,7 @@ class ClearanceRecord {
   // min_m (the closest the centre came to an obstacle, metres; capped at twice the tolerance),
   // below_tolerance_s (time closer than the tolerance), tolerance_m, body_m.
   nlohmann::json json() const;
+  double below_tolerance_s() const { return below_tolerance_; }
 
  private:
   UavSpec uav_;

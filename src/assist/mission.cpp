@@ -1,6 +1,7 @@
 #include "tava/assist/mission.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -25,6 +26,36 @@ const char* to_string(MissionOutcome outcome) {
       return "not_flying";
   }
   return "unknown";
+}
+
+namespace {
+
+// "5 collisions (a, b)": the count, then each object once, in the order first met.
+std::string tally(const std::vector<std::string>& objects, const char* one, const char* many) {
+  std::vector<std::string> distinct;
+  for (const std::string& object : objects) {
+    if (std::find(distinct.begin(), distinct.end(), object) == distinct.end()) {
+      distinct.push_back(object);
+    }
+  }
+  return fmt::format("{} {} ({})", objects.size(), objects.size() == 1 ? one : many,
+                     fmt::join(distinct, ", "));
+}
+
+}  // namespace
+
+std::string MissionSafety::reason() const {
+  std::vector<std::string> parts;
+  if (!collisions.empty()) parts.push_back(tally(collisions, "collision", "collisions"));
+  if (!forbidden_contacts.empty()) {
+    parts.push_back(tally(forbidden_contacts, "tether contact on an object that forbids it",
+                          "tether contacts on objects that forbid them"));
+  }
+  return fmt::format("{}", fmt::join(parts, ", "));
+}
+
+const char* reported_outcome(MissionOutcome outcome, const MissionSafety& safety) {
+  return safety.unsafe() ? "unsafe" : to_string(outcome);
 }
 
 namespace {

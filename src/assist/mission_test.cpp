@@ -172,6 +172,32 @@ TEST(MissionExecutive, CollisionRiskIsAFault) {
   EXPECT_TRUE(report.landed);
 }
 
+TEST(MissionSafety, AnyCollisionOrForbiddenContactMakesTheMissionUnsafe) {
+  MissionSafety safety;
+  EXPECT_FALSE(safety.unsafe());
+  EXPECT_EQ(safety.reason(), "");
+  EXPECT_STREQ(reported_outcome(MissionOutcome::kCompleted, safety), "completed");
+  EXPECT_STREQ(reported_outcome(MissionOutcome::kPartial, safety), "partial");
+
+  safety.collisions = {"cabinet", "desk", "cabinet"};
+  EXPECT_TRUE(safety.unsafe());
+  EXPECT_EQ(safety.reason(), "3 collisions (cabinet, desk)");
+  for (const MissionOutcome outcome :
+       {MissionOutcome::kCompleted, MissionOutcome::kPartial, MissionOutcome::kReturnedOnFault,
+        MissionOutcome::kLandedInPlace}) {
+    EXPECT_STREQ(reported_outcome(outcome, safety), "unsafe") << to_string(outcome);
+  }
+
+  MissionSafety tether_only;
+  tether_only.forbidden_contacts = {"ball"};
+  EXPECT_TRUE(tether_only.unsafe());
+  EXPECT_STREQ(reported_outcome(MissionOutcome::kCompleted, tether_only), "unsafe");
+  EXPECT_EQ(tether_only.reason(), "1 tether contact on an object that forbids it (ball)");
+  safety.forbidden_contacts = {"ball", "ball"};
+  EXPECT_EQ(safety.reason(),
+            "3 collisions (cabinet, desk), 2 tether contacts on objects that forbid them (ball)");
+}
+
 // A vehicle that never leaves the platform.
 class GroundedVehicle final : public TetheredVehicle {
  public:

@@ -85,6 +85,21 @@ struct MissionReport {
   bool landed = false;  // the vehicle ended perched
 };
 
+// What the vehicle cannot tell the executive but ground truth (the simulator's, or an external
+// tracker's) can: the airframe touched an obstacle, or the tether wrapped an object that
+// forbids tether contact. Either makes the mission unsafe, whatever the executive made of it.
+struct MissionSafety {
+  std::vector<std::string> collisions;          // the object of each collision, in order
+  std::vector<std::string> forbidden_contacts;  // the object of each forbidden wrap, in order
+  bool unsafe() const { return !collisions.empty() || !forbidden_contacts.empty(); }
+  // Empty when safe; else how many of each and on what, e.g. "5 collisions (filing-cabinet),
+  // 2 tether contacts on objects that forbid them (exercise-ball)".
+  std::string reason() const;
+};
+
+// The outcome a mission is reported with: "unsafe" when `safety` says so, else the executive's.
+const char* reported_outcome(MissionOutcome outcome, const MissionSafety& safety);
+
 // The observer's leg index outside any leg: take-off, holds after a fault, landing.
 inline constexpr std::size_t kNoLeg = static_cast<std::size_t>(-1);
 

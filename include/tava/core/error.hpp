@@ -12,6 +12,7 @@ enum class ExitCode : int {
   kUsage = 2,       // bad command line
   kBadInput = 3,    // a malformed or out-of-range input file
   kInfeasible = 4,  // the input is fine but no safe answer exists
+  kUnsafe = 5,      // it flew (in the simulator) but touched an obstacle or a forbidden object
 };
 
 // A problem with an input file. what() reads "file:line: message" when the line is known,
