@@ -114,6 +114,15 @@ if(TAVA_SYSTEM_PYTHON)
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME module_rules
            COMMAND ${TAVA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layering.py)
+  # Ten missions to manual viewpoints sampled over the shipped scenarios, 3 s holds: each clean
+  # or refused (`make validate` flies 200 viewpoints x 3 seeds).
+  add_test(NAME cli_sampled_viewpoints_fly_safely
+           COMMAND ${TAVA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/validate_viewpoints.py
+                   --tava $<TARGET_FILE:tava_cli> --count 10 --seeds 1 --hold 3 --jobs 2
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/sampled-viewpoints/validation.md
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/sampled-viewpoints
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(cli_sampled_viewpoints_fly_safely PROPERTIES PROCESSORS 2 TIMEOUT 600)
 endif()
 
 if(TAVA_BUILD_BENCH)

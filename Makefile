@@ -73,12 +73,15 @@ bench: build
 	  --tava $(BUILD)/tava --scenarios scenarios --out docs/performance.md
 	@echo "wrote docs/performance.md"
 
-# The tethered-motion experiments in the simulator, then the risk-aware planner against its
-# baselines: each rewrites its own section of docs/validation.md.
+# The tethered-motion experiments in the simulator, the risk-aware planner against its
+# baselines, the assist missions, then 200 sampled manual viewpoints x 3 seeds (each clean or
+# refused): each rewrites its own section of docs/validation.md.
 validate: build
 	@$(PYTHON) scripts/validate_tether.py --tava $(BUILD)/tava --work $(DEMO_OUT)/validation
 	@$(PYTHON) scripts/validate_planning.py --tava $(BUILD)/tava --work $(DEMO_OUT)/validation
 	@$(PYTHON) scripts/validate_missions.py --tava $(BUILD)/tava --work $(DEMO_OUT)/validation
+	@$(PYTHON) scripts/validate_viewpoints.py --tava $(BUILD)/tava --work $(DEMO_OUT)/validation \
+	  --count 200 --seeds 1 2 3 --jobs $(JOBS)
 
 format: setup
 	@clang-format -i $(SOURCES)

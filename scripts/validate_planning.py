@@ -16,7 +16,7 @@ import json
 import subprocess
 import sys
 
-from validation_common import ROOT, paragraph, source_state, write_section
+from validation_common import ROOT, paragraph, source_state, tasks_of, write_section
 from validation_common import arguments as validation_arguments
 
 BEGIN = "<!-- planning-validation:begin -->"
@@ -24,26 +24,6 @@ END = "<!-- planning-validation:end -->"
 SCENARIOS = ("indoor-mockup", "disaster-city-prop133", "staircase")
 # Risks closer than this are the same path's (or an equally risky one's).
 SAME_RISK = 1e-9
-
-
-def tasks_of(scenario):
-    """The task names of a scenario file: the `name` of each entry of its top-level `tasks:`
-    list (the shipped files write one mapping a line; PyYAML is not among the packages
-    scripts/setup installs)."""
-    names = []
-    in_tasks = False
-    for line in scenario.read_text(encoding="utf-8").splitlines():
-        stripped = line.split("#", 1)[0].rstrip()
-        if not stripped:
-            continue
-        if not line.startswith(" ") and not line.startswith("-"):
-            in_tasks = stripped.startswith("tasks:")
-            continue
-        if in_tasks and "name:" in stripped and stripped.lstrip().startswith("- "):
-            names.append(stripped.split("name:", 1)[1].split(",", 1)[0].strip().strip("'\""))
-    if not names:
-        sys.exit(f"{scenario}: no tasks found")
-    return names
 
 
 def run(command):

@@ -1,21 +1,25 @@
 """What the `make validate` scripts share: their arguments, the state of the source they
-measure, paragraph wrapping, and writing their section of docs/validation.md between its
-markers (nothing outside them is touched)."""
+measure, the tasks of a scenario file, paragraph wrapping, and writing their section of
+docs/validation.md between its markers (nothing outside them is touched)."""
 
 import argparse
 import pathlib
 import subprocess
+import sys
 import textwrap
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 
-def arguments(description):
-    """--tava (the binary), --out (docs/validation.md), --work (out/validation, created)."""
+def arguments(description, more=None):
+    """--tava (the binary), --out (docs/validation.md), --work (out/validation, created); `more`,
+    when given, adds a script's own options to the parser."""
     parser = argparse.ArgumentParser(description=description)
     parser.add_argument("--tava", required=True, type=pathlib.Path)
     parser.add_argument("--out", type=pathlib.Path, default=ROOT / "docs" / "validation.md")
     parser.add_argument("--work", type=pathlib.Path, default=ROOT / "out" / "validation")
+    if more is not None:
+        more(parser)
     parsed = parser.parse_args()
     parsed.work.mkdir(parents=True, exist_ok=True)
     return parsed
@@ -29,6 +33,26 @@ def source_state():
     commit = git("rev-parse", "--short", "HEAD") or "unknown commit"
     dirty = git("status", "--porcelain", "--untracked-files=no")
     return commit + (" with uncommitted changes" if dirty else "")
+
+
+def tasks_of(scenario):
+    """The task names of a scenario file: the `name` of each entry of its top-level `tasks:`
+    list (the shipped files write one mapping a line; PyYAML is not among the packages
+    scripts/setup installs)."""
+    names = []
+    in_tasks = False
+    for line in scenario.read_text(encoding="utf-8").splitlines():
+        stripped = line.split("#", 1)[0].rstrip()
+        if not stripped:
+            continue
+        if not line.startswith(" ") and not line.startswith("-"):
+            in_tasks = stripped.startswith("tasks:")
+            continue
+        if in_tasks and "name:" in stripped and stripped.lstrip().startswith("- "):
+            names.append(stripped.split("name:", 1)[1].split(",", 1)[0].strip().strip("'\""))
+    if not names:
+        sys.exit(f"{scenario}: no tasks found")
+    return names
 
 
 def paragraph(text):
