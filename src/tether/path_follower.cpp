@@ -26,6 +26,8 @@ constexpr double kParallelLines = 1e-12;
 // How far beyond its ends an edge still counts as wrapped by a line passing it, metres: the
 // edges come from voxels, the tether has a thickness.
 constexpr double kEdgeExtentSlack = 0.05;
+// A contact wrapped last tick is released only this much farther beyond the ends (hysteresis).
+constexpr double kReleaseExtentSlack = 2.0 * kEdgeExtentSlack;
 // The free length the direction of the free segment is read at when the reading is shorter
 // than the stack's static length (the two-ended model's chord direction depends on it), m.
 constexpr double kMinFreeLength = 1e-3;
@@ -323,9 +325,13 @@ bool PathFollower::wraps(const Candidates& candidates, std::size_t top,
     return false;
   }
   // On the wrapped side of the plane, but the tether touches the edge only if the straight
-  // line from the anchor below passes the edge within its extent, and before the UAV.
+  // line from the anchor below passes the edge within its extent, and before the UAV. A
+  // wrapped one too: that line runs parallel to the free segment, so where it passes the edge
+  // is where the contact settles (the incoming segment makes the outgoing one's angle with
+  // the edge); beyond an end the tether slides off it (over a column's top), and with the UAV
+  // back short of the edge the tether runs straight from the anchor below.
   const std::optional<ContactEdge>& edge = edges_[candidates.source][top];
-  if (!edge || was_wrapped) {
+  if (!edge) {
     return true;
   }
   const Vec3 along = edge->high - edge->low;
@@ -342,8 +348,9 @@ bool PathFollower::wraps(const Candidates& candidates, std::size_t top,
   }
   const double on_line = (b * e - c * d) / denominator;
   const double on_edge = (a * e - b * d) / denominator;
-  const double slack = kEdgeExtentSlack / std::sqrt(c);
-  return on_line > 0.0 && on_line <= 1.0 + kEdgeExtentSlack / std::sqrt(a) && on_edge >= -slack &&
+  const double metres = was_wrapped ? kReleaseExtentSlack : kEdgeExtentSlack;
+  const double slack = metres / std::sqrt(c);
+  return on_line > 0.0 && on_line <= 1.0 + metres / std::sqrt(a) && on_edge >= -slack &&
          on_edge <= 1.0 + slack;
 }
 

@@ -563,6 +563,47 @@ TEST(PathFollower, KeepsAndRetakesContactsThePlanLetGo) {
   EXPECT_LT((follower.status().estimate - after).norm(), 1e-6);
 }
 
+// A wrapped contact on a column 1 m tall: the tether slides off the top of the edge once the
+// UAV climbs well above it, and runs straight from the reel once the UAV comes back short of
+// the edge, both times still on the wrapped side of the plane through the reel and the edge.
+// The follower lets the contact go then, and localizes from the reel again.
+TEST(PathFollower, ReleasesAContactTheTetherSlidesOffOrComesBackShortOf) {
+  const Vec3 reel = Vec3::Zero();
+  const Vec3 contact(2.0, 0.0, 0.8);
+  ContactStack planned(reel);
+  planned.push(contact, 1);
+  // Bent round the edge with equal slopes on both sides, as a taut tether lies.
+  const double slope = contact.z() / 2.0;
+  const Vec3 behind = contact + Vec3(1.0, 0.5, slope * std::hypot(1.0, 0.5));
+  const std::vector<PlannedWaypoint> path = plan(planned, {behind});
+  const auto reading_at = [&](const Vec3& uav, bool around) {
+    const Vec3 anchor = around ? contact : reel;
+    const TetherCoordinates free = to_tether(uav - anchor);
+    return TetherReading{(around ? contact.norm() : 0.0) + free.length, free.elevation,
+                         free.azimuth};
+  };
+  PathFollowerConfig config;
+  config.localization = LocalizationModel::kStraight;
+  config.require_view_on_target = false;
+  config.acceptance_radius = 0.0;
+  config.contact_feedback.edge = [](const ContactPoint& point) -> std::optional<ContactEdge> {
+    return ContactEdge{{point.point.x(), point.point.y(), 0.0},
+                       {point.point.x(), point.point.y(), 1.0}};
+  };
+  const Vec3 over_the_top(3.0, 0.5, 3.0);  // the line from the reel passes x = 2 at 2 m
+  const Vec3 short_of_it(1.0, 0.3, 0.6);   // nearer the reel than the edge
+  for (const Vec3& straight : {over_the_top, short_of_it}) {
+    SCOPED_TRACE(straight.transpose());
+    PathFollower follower(path, Vec3(5.0, 0.0, 0.0), RateLimits{}, config);
+    follower.tick(reading_at(behind, true), {}, kTick);
+    ASSERT_EQ(follower.status().wrapped_count, 1U);
+    EXPECT_LT((follower.status().estimate - behind).norm(), 1e-6);
+    follower.tick(reading_at(straight, false), {}, kTick);
+    EXPECT_EQ(follower.status().wrapped_count, 0U);
+    EXPECT_LT((follower.status().estimate - straight).norm(), 1e-9);
+  }
+}
+
 // An edge the plan runs the tether 2 cm past (a wander contact): the tether wraps it once the
 // UAV wanders across, and with the lookup the follower localizes from it; without, from the
 // planned contact below it.
