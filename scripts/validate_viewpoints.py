@@ -179,19 +179,34 @@ def section(pairs, bands, population, flights, arguments, wall):
     lines += ["", paragraph(f"{len(flights)} flights in {wall / 60:.1f} min of wall clock, "
                             f"{arguments.jobs} at a time; one mission takes {per_mission:.1f} s "
                             "(load, fields, planning and the simulated flight).")]
-    bad = [flight for flight, _ in flights if flight["verdict"] in ("unsafe", "error")]
-    if bad:
-        lines += ["", "Unsafe or failed flights:", "",
-                  "| scenario | task | viewpoint | seed | exit | executive's outcome | "
-                  "collisions | forbidden contacts | reason |", "|---|---|---|---|---|---|---|---|---|"]
-        for flight in sorted(bad, key=lambda f: (f["scenario"], f["task"], f["viewpoint"],
-                                                  f["seed"])):
+    unsafe = sorted((flight for flight, _ in flights if flight["verdict"] == "unsafe"),
+                    key=lambda f: (f["scenario"], f["task"], f["viewpoint"], f["seed"]))
+    if unsafe:
+        lines += ["", "Unsafe flights:", "",
+                  "| scenario | task | viewpoint | seed | executive's outcome | collisions | "
+                  "forbidden contacts | reason |", "|---|---|---|---|---|---|---|---|"]
+        for flight in unsafe:
             lines.append(f"| {flight['scenario']} | {flight['task']} | "
-                         f"{text_of(flight['viewpoint'])} | {flight['seed']} | {flight['exit']} | "
-                         f"{flight.get('mission_outcome', '–')} | {flight.get('collisions', '–')} "
-                         f"| {flight.get('forbidden', '–')} | {flight['reason']} |")
+                         f"{text_of(flight['viewpoint'])} | {flight['seed']} | "
+                         f"{flight['mission_outcome']} | {flight['collisions']} | "
+                         f"{flight['forbidden']} | {flight['reason']} |")
     else:
-        lines += ["", "No flight was unsafe or failed."]
+        lines += ["", "No flight was unsafe."]
+    # Failed runs share their cause far more often than unsafe flights: one row per cause.
+    failed = collections.defaultdict(list)
+    for flight, _ in flights:
+        if flight["verdict"] == "error":
+            failed[(flight["scenario"], flight["task"], flight["exit"], flight["reason"])].append(
+                flight)
+    if failed:
+        lines += ["", "Failed runs (no report: the command itself failed):", "",
+                  "| scenario | task | exit | flights | viewpoints | error |",
+                  "|---|---|---|---|---|---|"]
+        for (scenario, task, code, reason), group in sorted(failed.items()):
+            points = sorted({text_of(flight["viewpoint"]) for flight in group})
+            shown = ", ".join(points[:3]) + (f" and {len(points) - 3} more" if len(points) > 3
+                                             else "")
+            lines.append(f"| {scenario} | {task} | {code} | {len(group)} | {shown} | {reason} |")
     lines += ["", END, ""]
     return "\n".join(lines)
 
