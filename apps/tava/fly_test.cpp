@@ -97,7 +97,7 @@ TEST_F(CliTest, FlyReportsTheFlightAgainstGroundTruth) {
   EXPECT_EQ(nlohmann::json::parse(again.out)["cross_track_error_m"], json["cross_track_error_m"]);
 }
 
-// issue 4: a shipped two-contact path flies without touching the shaft, with both contacts
+// A shipped two-contact path flies without touching the shaft, with both contacts
 // wrapped and contact feedback on (about 0.3 s in Release).
 TEST_F(CliTest, FlyTwoContactPathWithoutCollision) {
   const CommandResult result =

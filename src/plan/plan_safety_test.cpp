@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "plan/scenario_world_test_support.hpp"
 #include "tava/core/error.hpp"
 #include "tava/core/random.hpp"
 #include "tava/map/distance_field.hpp"
@@ -25,6 +26,8 @@
 
 namespace tava {
 namespace {
+
+using test_support::ScenarioWorld;
 
 // ---- The independent checker: plain geometry on the voxel cubes. ----
 
@@ -268,43 +271,6 @@ TEST(IndependentChecker, SegmentBoxDistanceAndTriangleOverlap) {
 }
 
 // ---- The planner against both. ----
-
-struct ScenarioWorld {
-  Scenario scenario;
-  VoxelMap map;
-  ScalarField distance;
-  ScalarField visibility;
-  InflatedMask free;
-  TetherClearance clearance;
-  RiskModel model;
-
-  explicit ScenarioWorld(const std::string& name)
-      : ScenarioWorld(
-            load_scenario(std::string(TAVA_SOURCE_DIR) + "/scenarios/" + name + ".yaml")) {}
-  explicit ScenarioWorld(Scenario loaded)
-      : scenario(std::move(loaded)),
-        map(build_map(scenario)),
-        distance(compute_distance_field(map)),
-        visibility(compute_visibility_field(map, scenario.map.visibility)),
-        free(inflate_obstacles(map, distance, scenario.uav.radius)),
-        clearance(map, scenario.uav.tether_margin, {scenario.ugv.reel_position()}),
-        model(scenario.risk) {}
-
-  PlanningWorld planning() const {
-    return {map,
-            free,
-            distance,
-            visibility,
-            scenario.ugv.reel_position(),
-            scenario.uav.radius,
-            scenario.uav.max_tether_length,
-            model.exposure_for_step(distance.geometry.resolution),
-            &clearance};
-  }
-  Vec3 hover_point() const {
-    return scenario.ugv.reel_position() + Vec3(0, 0, scenario.uav.hover_height);
-  }
-};
 
 struct Tally {
   int planned = 0;

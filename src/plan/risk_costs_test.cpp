@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "plan/scenario_world_test_support.hpp"
 #include "tava/core/error.hpp"
 #include "tava/core/random.hpp"
 #include "tava/map/distance_field.hpp"
@@ -26,27 +27,9 @@
 namespace tava {
 namespace {
 
-// The shipped scenario with its fields and risk model, as `tava plan` builds them.
-struct IndoorWorld {
-  Scenario scenario = load_scenario(std::string(TAVA_SOURCE_DIR) + "/scenarios/indoor-mockup.yaml");
-  VoxelMap map = build_map(scenario);
-  ScalarField distance = compute_distance_field(map);
-  ScalarField visibility = compute_visibility_field(map, scenario.map.visibility);
-  InflatedMask free = inflate_obstacles(map, distance, scenario.uav.radius);
-  TetherClearance clearance{map, scenario.uav.tether_margin, {scenario.ugv.reel_position()}};
-  RiskModel model{scenario.risk};
-
-  PlanningWorld planning() const {
-    return {map,
-            free,
-            distance,
-            visibility,
-            scenario.ugv.reel_position(),
-            scenario.uav.radius,
-            scenario.uav.max_tether_length,
-            model.exposure_for_step(distance.geometry.resolution),
-            &clearance};
-  }
+// The shipped scenario with its fields, as `tava plan` builds them.
+struct IndoorWorld : test_support::ScenarioWorld {
+  IndoorWorld() : ScenarioWorld("indoor-mockup") {}
 };
 
 // Both risks sum the same per-state, per-element terms -log(1 - r_k), each within a few ulps
@@ -141,8 +124,7 @@ TEST_F(RiskStepCostsOnIndoorMockup, TheSearchsRiskIsTheEvaluatorsOnManualViewpoi
 // risks 2.4e-8 apart).
 TEST_F(RiskStepCostsOnIndoorMockup, AWrappedTetherFarFromTheReelKeepsTheRisk) {
   const IndoorWorld& world = *world_;
-  const std::optional<Index3> voxel =
-      world.map.geometry().voxel_containing(Vec3(7.45, 5.45, 2.85));
+  const std::optional<Index3> voxel = world.map.geometry().voxel_containing(Vec3(7.45, 5.45, 2.85));
   ASSERT_TRUE(voxel.has_value());
   const std::optional<Agreement> agreement = check_plan_to(world, *voxel);
   ASSERT_TRUE(agreement.has_value());

@@ -1,0 +1,55 @@
+// A shipped or inline scenario with its fields, tether clearance and risk model, built as
+// `tava plan` builds them, for the planner's tests.
+#pragma once
+
+#include <string>
+#include <utility>
+
+#include "tava/map/distance_field.hpp"
+#include "tava/map/inflation.hpp"
+#include "tava/map/tether_margin.hpp"
+#include "tava/map/visibility_field.hpp"
+#include "tava/plan/task_planner.hpp"
+#include "tava/risk/risk_model.hpp"
+#include "tava/scenario/scenario.hpp"
+
+namespace tava::test_support {
+
+struct ScenarioWorld {
+  Scenario scenario;
+  VoxelMap map;
+  ScalarField distance;
+  ScalarField visibility;
+  InflatedMask free;
+  TetherClearance clearance;
+  RiskModel model;
+
+  explicit ScenarioWorld(const std::string& name)
+      : ScenarioWorld(
+            load_scenario(std::string(TAVA_SOURCE_DIR) + "/scenarios/" + name + ".yaml")) {}
+  explicit ScenarioWorld(Scenario loaded)
+      : scenario(std::move(loaded)),
+        map(build_map(scenario)),
+        distance(compute_distance_field(map)),
+        visibility(compute_visibility_field(map, scenario.map.visibility)),
+        free(inflate_obstacles(map, distance, scenario.uav.radius)),
+        clearance(map, scenario.uav.tether_margin, {scenario.ugv.reel_position()}),
+        model(scenario.risk) {}
+
+  PlanningWorld planning() const {
+    return {map,
+            free,
+            distance,
+            visibility,
+            scenario.ugv.reel_position(),
+            scenario.uav.radius,
+            scenario.uav.max_tether_length,
+            model.exposure_for_step(distance.geometry.resolution),
+            &clearance};
+  }
+  Vec3 hover_point() const {
+    return scenario.ugv.reel_position() + Vec3(0, 0, scenario.uav.hover_height);
+  }
+};
+
+}  // namespace tava::test_support
