@@ -32,7 +32,12 @@ ugv:
   reel_offset: [0.0, 0.0, 1.15]
 
 uav:
-  radius: 0.3
+  # Flight tolerance: the paper's hover stability (0.4 m), as in indoor-mockup; the airframe
+  # inside it (0.2 m) is what collides in the simulator. With 0.3 m, views 0.33 m above the
+  # floor left 0.13 m beside the airframe for the hover wander, and 4 of 75 sampled flights to
+  # the floor marker touched the floor. Every shipped path passes `tava fly`'s check at 0.4 m.
+  radius: 0.4
+  body_radius: 0.2
   max_tether_length: 10.0
 
 tasks:
