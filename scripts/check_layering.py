@@ -41,7 +41,8 @@ def main() -> int:
             if module not in ALLOWED:
                 problems.append(f"{path.relative_to(root)}: module '{module}' is not in the design")
                 continue
-            is_test = path.stem.endswith("_test")
+            # Test support headers are part of the tests that include them.
+            is_test = path.stem.endswith(("_test", "_test_support"))
             for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
                 used = TAVA_INCLUDE.search(line)
                 # Tests may reach further down the table (a map test building a scenario map).
