@@ -96,7 +96,6 @@ TEST(TetherMargin, GrowsForbiddenObjectsOnlyAndKeepsTheRest) {
                std::invalid_argument);
 }
 
-
 // The clearance test on tether segments: what forbids contact counts within the margin, what
 // allows it does not, and the first margin (plus a voxel's diagonal) from an anchor is free.
 TEST(TetherClearance, RejectsSegmentsNearForbiddenObjectsOnly) {

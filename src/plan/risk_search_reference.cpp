@@ -102,8 +102,8 @@ class Labels {
   }
   std::uint32_t intern(const Vec3& point, ObjectId object, std::uint32_t below) {
     const std::array<std::int64_t, 4> key = {below, std::bit_cast<std::int64_t>(point.x()),
-                                                 std::bit_cast<std::int64_t>(point.y()),
-                                                 std::bit_cast<std::int64_t>(point.z())};
+                                             std::bit_cast<std::int64_t>(point.y()),
+                                             std::bit_cast<std::int64_t>(point.z())};
     const auto found = interned_.find(key);
     if (found != interned_.end()) return found->second;
     const AnchorNode& under = nodes_[below];
