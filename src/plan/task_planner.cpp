@@ -160,10 +160,13 @@ TaskPlan plan_task(const PlanningWorld& world, const RiskModel& model, const Vec
           "may bound it too)",
           search.max_risk, none, field.capped_steps(), world.max_tether_length));
     }
+    const double margin =
+        search.contacts.clearance != nullptr ? search.contacts.clearance->margin() : 0.0;
     throw InfeasibleError(fmt::format(
         "{} within the tether's {:.1f} m and its contact rules (at most {} contacts, only on "
-        "objects that allow them); the risk cap max_risk={} refused no step",
-        none, world.max_tether_length, search.contacts.max_contacts, search.max_risk));
+        "objects that allow them, {} m clear of the others); the risk cap max_risk={} refused "
+        "no step",
+        none, world.max_tether_length, search.contacts.max_contacts, margin, search.max_risk));
   }
   plan.best = std::move(choices.front());
   plan.alternatives.assign(std::make_move_iterator(choices.begin() + 1),
