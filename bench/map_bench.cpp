@@ -1,4 +1,4 @@
-// Map kernels beside their slow references, measured in the same run (design §6). Names
+// Map kernels beside their slow references, measured in the same run (docs/architecture.md). Names
 // are those scripts/bench_report.py reads.
 //
 //   BM_DistanceField128/threads:N   exact EDT, 128^3, 2 % random obstacles (N = 0: OpenMP's

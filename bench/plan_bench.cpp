@@ -1,5 +1,5 @@
-// The min-risk field beside the plain 26-connected Dijkstra on the same grid (design §6).
-// Names are those scripts/bench_report.py reads.
+// The min-risk field beside the plain 26-connected Dijkstra on the same grid
+// (docs/architecture.md). Names are those scripts/bench_report.py reads.
 //
 //   BM_MinRiskFieldIndoor     indoor-mockup at 0.1 m from the hover point above the reel: 27
 //                             direction components per voxel, all seven risk elements, the

@@ -22,8 +22,9 @@ namespace tava {
 namespace {
 
 constexpr double kHoverSeconds = 60.0;
-constexpr double kAcceptanceRadius = 0.3;  // metres, below the 0.4 m of cited-methods §1.5
-constexpr double kLegTimeout = 60.0;       // simulated seconds per waypoint
+constexpr double kAcceptanceRadius =
+    0.3;                              // metres, below the 0.4 m of [Xiao2018loc: reported results]
+constexpr double kLegTimeout = 60.0;  // simulated seconds per waypoint
 
 const Scenario& iros_column() {
   static const Scenario scenario =

@@ -1,4 +1,4 @@
-// Tether localization and the path follower's control tick (design §6). Names are those
+// Tether localization and the path follower's control tick (docs/architecture.md). Names are those
 // scripts/bench_report.py reads. One iteration is one sample or one tick, cycling through
 // 1,024 random readings (fixed seed) so that no branch sees the same input twice in a row.
 //

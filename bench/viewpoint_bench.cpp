@@ -1,4 +1,4 @@
-// Clustering kernels beside their references (design §6). Names are those
+// Clustering kernels beside their references (docs/architecture.md). Names are those
 // scripts/bench_report.py reads.
 //
 //   BM_AverageLinkage2000           2,000 samples in 4-D (fixed seed): seuclidean distances and

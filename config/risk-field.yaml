@@ -1,13 +1,13 @@
 # The field profile (`profile: field`), tava's default: the seven risk elements of the tethered
 # UAV and the functions that map each element's quantity to the probability that it makes the UAV
 # fail, as hazards per metre of flight. The path risk is risk(P) = 1 - prod_i prod_k (1 - r_k)
-# (cited-methods.md §3.1, Eq 3.7), the same formula as the paper profile's.
+# ([Xiao2020risk: the risk definition], Eq 3.7), the same formula as the paper profile's.
 #
 # Why a second profile: the paper's constants (config/risk-paper.yaml) reproduce its worked
 # examples, where every 0.4 m state of a staircase path carries 0.05 or more. Summed over a
 # flight that reads as no failure rate anyone would quote: 2.8 m of open flight about 0.4,
 # 9 m about 0.9, and a viewpoint 34 m away unreachable. This profile keeps the papers' shapes
-# (§3.3: proportional for action length, turn, tether length and contacts; a fuzzy membership
+# ([Xiao2020risk: elements to probabilities]: proportional for action length, turn, tether length and contacts; a fuzzy membership
 # for distance and visibility) and their corners where the staircase gives them, and sets the
 # magnitudes so that open flight reads small and the risk gathers where clearance, visibility,
 # the tether and its contacts put it.
@@ -40,7 +40,7 @@ max_risk: 0.5
 
 elements:
   # Locale: clearance, the distance from the UAV's surface to the closest obstacle (its centre's
-  # distance minus the flight tolerance, §3.2), metres.
+  # distance minus the flight tolerance, [Xiao2020risk: the risk universe]), metres.
   obstacle_distance:
     enabled: true
     trapezoid:
@@ -50,11 +50,11 @@ elements:
                         # hover error there becomes a collision (at 0.1 m clearance, 0.018)
       base: 0.0         # open space adds nothing beyond the flight itself
 
-  # Locale: visibility, the mean isovist length around the state (§3.2), metres.
+  # Locale: visibility, the mean isovist length around the state ([Xiao2020risk: the risk universe]), metres.
   visibility:
     enabled: true
     trapezoid:
-      fall: [1.0, 3.0]  # the paper profile's corners (the staircase tables' range, §3.5)
+      fall: [1.0, 3.0]  # the paper profile's corners (the staircase tables' range, [Xiao2020tava: the staircase demonstration])
       peak: 0.01        # per metre in 1 m of free space or less: 10 times the flight's own,
                         # for what the operator and the mapping cannot see
       base: 0.0
@@ -64,14 +64,14 @@ elements:
     enabled: true
     proportional:
       probability: 0.001  # per metre flown: the hazard of flight itself, so 10 m of it adds 0.01;
-      per: 1.0            # linear, so a diagonal step is sqrt(2) times riskier, as §3.2 asks
+      per: 1.0            # linear, so a diagonal step is sqrt(2) times riskier, as [Xiao2020risk: the risk universe] asks
       cap: 1.0            # no cap: steps are at most one voxel diagonal long
 
   # Action: turn, the angle between consecutive actions a_{i-1} and a_i, degrees.
   turn:
     enabled: true
     proportional:
-      probability: 0.0005  # per 45°, linear in the angle as §3.3's example: a 90° turn costs as
+      probability: 0.0005  # per 45°, linear in the angle as the example of [Xiao2020risk]: a 90° turn costs as
       per_deg: 45          # much as 1 m of open flight, so paths do not zigzag for nothing
       cap: 1.0             # no cap: a reversal (180°) gives 0.002
 
@@ -93,7 +93,7 @@ elements:
       cap: 1.0           # no cap
 
   # Traverse: motion singularity, the elevation above the active anchor, degrees; near 90° the
-  # azimuth is undefined (§3.2).
+  # azimuth is undefined ([Xiao2020risk: the risk universe]).
   motion_singularity:
     enabled: true
     trapezoid:

@@ -1,4 +1,4 @@
-# Disaster City Prop 133: the paper's outdoor test (tethered-aerial-visual-assistance.tex,
+# Disaster City Prop 133: the paper's outdoor test ([Xiao2020tava],
 # "Field Deployment" > "Outdoor Test").
 #
 # What it models: a collapsed multi-storey concrete building with two stranded cars. The team
@@ -184,7 +184,7 @@ ugv:
 
 uav:
   # Flight tolerance: the paper's hover stability and waypoint acceptance radius (0.4 m,
-  # cited-methods §1.5); the airframe inside it is what collides in the simulator.
+  # [Xiao2018loc: reported results]); the airframe inside it is what collides in the simulator.
   radius: 0.4
   body_radius: 0.2
   max_tether_length: 10.0

@@ -1,4 +1,4 @@
-# Indoor mock-up: the paper's indoor test (tethered-aerial-visual-assistance.tex, "Field
+# Indoor mock-up: the paper's indoor test ([Xiao2020tava], "Field
 # Deployment" > "Indoor Test").
 #
 # What it models: a room after an earthquake, cluttered with office supplies. Two column-shaped
@@ -109,7 +109,7 @@ ugv:
 
 uav:
   # Flight tolerance: the paper's hover stability and waypoint acceptance radius (0.4 m,
-  # cited-methods §1.5); the airframe inside it is what collides in the simulator.
+  # [Xiao2018loc: reported results]); the airframe inside it is what collides in the simulator.
   radius: 0.4
   body_radius: 0.2
   max_tether_length: 10.0

@@ -1,5 +1,5 @@
 # Motion lab: the open flight volume of the localization and motion-primitive experiments
-# (Xiao et al., SSRR 2018, cited-methods.md §1.5; Xiao et al., SSRR 2019, §5).
+# (Xiao et al., SSRR 2018, [Xiao2018loc: reported results]; Xiao et al., SSRR 2019, [Xiao2019prim: motion primitives]).
 #
 # What it models: an obstacle-free motion-capture lab with the Fotokite ground station (the
 # reel) in the middle of the floor. The SSRR 2019 volume is 4 x 4 x 2.5 m; the SSRR 2018
@@ -12,7 +12,7 @@
 # lowest, farthest localization targets (docs/validation.md); with the reel on the floor the
 # straight-model flights to those targets would end in the floor.
 #
-# Source of each figure: the flight volumes and paths are published (§1.5, §5); the reel's
+# Source of each figure: the flight volumes and paths are published ([Xiao2018loc: reported results], [Xiao2019prim: motion primitives]); the reel's
 # height (1.15 m) and the map's extent beyond the SSRR 2019 volume are ESTIMATES.
 #
 # Frame: x, y horizontal, z up, origin on the floor under the reel; metres. The papers' Fotokite frame

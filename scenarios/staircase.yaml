@@ -1,5 +1,5 @@
 # Staircase: the Fukushima staircase mock-up of the dissertation's integrated demo
-# (cited-methods.md §3.5; the seed paper's team figure shows the same scene: "picking up a
+# ([Xiao2020tava: the staircase demonstration]; the seed paper's team figure shows the same scene: "picking up a
 # sensor and dropping it into a radiation pipe in a confined staircase").
 #
 # What it models: a confined stairwell. A flight of stairs with a railing climbs to a landing;

@@ -9,7 +9,7 @@ import pathlib
 import re
 import sys
 
-# module -> the modules it may use (design §2, plus `render`, see docs/architecture.md).
+# module -> the modules it may use (docs/architecture.md, "Modules").
 ALLOWED = {
     "core": set(),
     "io": {"core"},

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the motion-primitive benchmark paths (Xiao et al., SSRR 2019; cited-methods.md §5)
+"""Writes the motion-primitive benchmark paths (Xiao et al., SSRR 2019; [Xiao2019prim: motion primitives])
 for scenarios/motion-lab.yaml into scenarios/paths/motion-lab/.
 
 The published paths, in the Fotokite frame (x, y up, z) relative to the reel:
@@ -44,7 +44,7 @@ def main():
             points = waypoints(corners, spacing)
             label = f"{spacing:g}"
             lines = [
-                f"# motion-lab {name} (SSRR 2019, cited-methods.md §5), waypoints every {label} m",
+                f"# motion-lab {name} (SSRR 2019, [Xiao2019prim: motion primitives]), waypoints every {label} m",
                 f"# {len(points)} waypoints, world frame, metres: x y z",
                 "# written by scripts/make_motion_lab_paths.py",
             ]

@@ -2,7 +2,7 @@
 """Writes the shipped waypoint paths of scenarios/iros-column.yaml (scenarios/paths/iros-column/).
 
 They are modelled on the three trial sets of the IROS-2018 tether experiments
-(shared/reference/cited-methods.md §2.5): (i) a path the reel sees throughout (ray casting),
+([Xiao2018plan: reported results]): (i) a path the reel sees throughout (ray casting),
 (ii) one that forms one contact behind the cardboard shaft and relaxes it on the way back,
 (iii) one that wraps two of the shaft's edges and ends where the reel sees the UAV again, yet
 keeps both contacts (the tether is caught around the shaft). Each is a polyline of key points

@@ -1,6 +1,5 @@
 #!/usr/bin/env python3
-"""Compares the risk-aware planner with its conventional baselines (issue 5; cited-methods
-§3.4, Fig 4.7, where the additive state-risk Dijkstra's path has risk 0.31 and the formal
+"""Compares the risk-aware planner with its conventional baselines (issue 5; [Xiao2020risk: the planner, Algorithm 2], Fig 4.7, where the additive state-risk Dijkstra's path has risk 0.31 and the formal
 planner's 0.14 under Eq 3.7) and writes the table into docs/validation.md, between the
 planning-validation markers (appended at the end of the file when they are absent; nothing
 outside them is touched).
@@ -138,7 +137,7 @@ def table(chosen, best_reward):
                         "Where the viewpoint is a few voxels from the start, all three planners "
                         "find the same path. The formal search is exact for the locale and "
                         "action elements, not for the traverse ones once the tether wraps "
-                        "(cited-methods §3.4), so a baseline could in principle come out below "
+                        "([Xiao2020risk: the planner, Algorithm 2]), so a baseline could in principle come out below "
                         "it; a row saying \"safer\" would be such a case."), "", END]
     return "\n".join(lines) + "\n"
 

@@ -2,12 +2,12 @@
 """Reproduces the tethered-motion experiments in the simulator with `tava fly` and writes
 their tables into docs/validation.md (between the tether-validation markers).
 
-  1. localization (SSRR 2018, cited-methods.md §1.5): 24 targets on the -45 degree azimuth
+  1. localization (SSRR 2018, [Xiao2018loc: reported results]): 24 targets on the -45 degree azimuth
      half-plane, flown and held with the straight, the paper's half-catenary and the
      two-ended catenary model;
-  2. motion primitives (SSRR 2019, §5): paths 1 and 2 at five waypoint spacings, both
+  2. motion primitives (SSRR 2019, [Xiao2019prim: motion primitives]): paths 1 and 2 at five waypoint spacings, both
      primitives, three seeds each;
-  3. tether contacts (IROS 2018, §2.5): the three iros-column paths, six seeds each.
+  3. tether contacts (IROS 2018, [Xiao2018plan: reported results]): the three iros-column paths, six seeds each.
 
 Usage: validate_tether.py --tava build/tava [--out docs/validation.md] [--work out/validation]
 """
@@ -104,7 +104,7 @@ def render(localization_rows, primitive_results, contact_results, failures):
              "along their edges). Every figure below is measured "
              "here; the published figure stands beside it.", ""]
 
-    lines += ["### Localization: 24 targets on the -45° half-plane (cited-methods §1.5)", "",
+    lines += ["### Localization: 24 targets on the -45° half-plane ([Xiao2018loc: reported results])", "",
               "Each target is flown to from the hover point and held for 15 s; the error is the "
               "distance from the mean true position over the last 5 s to the target (the paper: "
               "mean of 5 s of motion capture after the UAV settles; the first 10 s of the hold "
@@ -131,7 +131,7 @@ def render(localization_rows, primitive_results, contact_results, failures):
     if failures:
         lines += ["Targets not reached:", ""] + [f"- {failure}" for failure in failures] + [""]
 
-    lines += ["### Motion primitives: paths 1 and 2 at five spacings (cited-methods §5)", "",
+    lines += ["### Motion primitives: paths 1 and 2 at five spacings ([Xiao2019prim: motion primitives])", "",
               "Three seeds per cell; cross-track error is the mean distance of the true "
               "position to the path polyline between the first and the last waypoint; "
               "smoothness is the mean angle between consecutive displacements of the true "
@@ -152,7 +152,7 @@ def render(localization_rows, primitive_results, contact_results, failures):
             f"{mean([r.get('position_in_cone_ticks', 0) for r in runs]):.0f} |")
     lines += [""]
 
-    lines += ["### Tether contacts in iros-column (cited-methods §2.5)", "",
+    lines += ["### Tether contacts in iros-column ([Xiao2018plan: reported results])", "",
               "Six seeds per path (the paper: six trials per set); collisions are the UAV's sphere "
               "touching the shaft or the floor, summed over the six flights.", "",
               "| set | path | waypoints | planned contacts (max) | formed in sim (mean) | "

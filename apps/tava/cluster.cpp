@@ -1,5 +1,5 @@
 // `tava cluster --samples F.csv`: UPGMA over the numeric columns of any CSV, the inconsistency
-// statistics and the flat clusters, in SciPy's conventions (design §5).
+// statistics and the flat clusters, in SciPy's conventions (docs/architecture.md).
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <spdlog/spdlog.h>

@@ -97,8 +97,7 @@ std::function<bool(const Vec3&)> plausible_estimate_rule(const VoxelMap& map, do
     if ((estimate.array() < low.array()).any() || (estimate.array() > high.array()).any()) {
       return false;
     }
-    const std::optional<Index3> voxel = geometry.voxel_containing(estimate);
-    return !voxel || !map.occupied(*voxel);
+    return !map.occupied_at(estimate);
   };
 }
 

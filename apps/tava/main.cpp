@@ -1,4 +1,4 @@
-// The `tava` command: one program, one subcommand per file (design §5).
+// The `tava` command: one program, one subcommand per file (docs/architecture.md).
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 

@@ -1,6 +1,7 @@
 // `tava plan --baselines`: the conventional planners the risk-aware one is compared with
-// (cited-methods §3.4, Fig 4.7: "additive state risk can pick the riskier path"), each run to
-// the viewpoint the formal planner chose and valued by the same formula as the formal plan.
+// ([Xiao2020risk: the planner, Algorithm 2], Fig 4.7: "additive state risk can pick the riskier
+// path"), each run to the viewpoint the formal planner chose and valued by the same formula as the
+// formal plan.
 //
 // - shortest: the plain 26-connected Dijkstra with no state cost, one per metre flown;
 // - additive state risk: the plain Dijkstra whose step cost is the state risk of the voxel

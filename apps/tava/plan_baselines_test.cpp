@@ -26,9 +26,9 @@ std::string room() {
 }
 
 // The formal planner minimizes Eq 3.7 to every voxel, and it is exact where the traverse terms
-// are a function of the voxel alone (no tether contact: cited-methods §3.4 proves exactness
-// for locale and action terms). In this room the formal plans to both tasks' viewpoints have
-// no contact (checked below), so neither baseline can find a less risky path there.
+// are a function of the voxel alone (no tether contact: [Xiao2020risk: the planner, Algorithm 2]
+// proves exactness for locale and action terms). In this room the formal plans to both tasks'
+// viewpoints have no contact (checked below), so neither baseline can find a less risky path there.
 TEST_F(CliTest, BaselinesAreNoSaferThanTheFormalPlan) {
   const std::string scenario = write("room.yaml", room()).string();
   for (const std::string task : {"inspect", "behind"}) {

@@ -1,5 +1,5 @@
 // `tava risk eval --scenario S --path P.txt [--out F.json]`: the formal risk of a given path
-// (cited-methods Eq 3.7), state by state and element by element, as the planner values its own
+// ([Xiao2019phd: Eq 3.7]), state by state and element by element, as the planner values its own
 // paths: the path checked as `tava fly` checks it, its tether contacts planned as `tava tether
 // contacts` plans them, each waypoint's quantities from the scenario's fields.
 #include <fmt/format.h>

@@ -1,6 +1,7 @@
 // `tava tether contacts --scenario S --path P.txt [--out F.json]`: where the tether wraps the
 // scenario's obstacles as the UAV flies a path from the reel, waypoint by waypoint
-// (cited-methods §2.3, Algorithm 4; docs/architecture.md "Where a contact lies").
+// ([Xiao2018plan: contact-point planning, Algorithm 4], Algorithm 4; docs/architecture.md "Where a
+// contact lies").
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 

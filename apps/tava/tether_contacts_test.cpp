@@ -37,7 +37,7 @@ class TetherContactsTest : public CliTest {
   }
 };
 
-// The design's keys (§5) and what each waypoint promises.
+// The report's keys (docs/formats.md) and what each waypoint promises.
 void expect_well_formed(const nlohmann::json& json) {
   for (const char* key :
        {"scenario", "reel", "waypoints", "events", "max_contacts", "timings_ms"}) {

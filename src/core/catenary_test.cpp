@@ -82,8 +82,8 @@ TEST(CatenarySpan, MatchesTheNumericReferenceOnRandomSpans) {
   }
 }
 
-// cited-methods §1.4: with the vertex at the near end (the reel), the sensed (tangent)
-// elevation fixes the chord elevation and chord / arc, whatever the tension.
+// [Xiao2018loc: the catenary model]: with the vertex at the near end (the reel), the sensed
+// (tangent) elevation fixes the chord elevation and chord / arc, whatever the tension.
 TEST(CatenarySpan, ReproducesThePublishedHalfCatenaryTable) {
   const struct {
     double sensed_deg, chord_deg, chord_over_arc;
@@ -108,7 +108,7 @@ TEST(CatenarySpan, ReproducesThePublishedHalfCatenaryTable) {
 }
 
 // The straight reading (the arc laid along the sensed tangent) places the far end higher than
-// it is, and the error grows with the length (cited-methods §1.5).
+// it is, and the error grows with the length ([Xiao2018loc: reported results]).
 TEST(CatenarySpan, StraightReadingIsHighAndWorsensWithLength) {
   const double a = catenary_parameter(0.19, 0.0061);
   EXPECT_NEAR(a, 0.19 / (0.0061 * 9.80665), 1e-12);

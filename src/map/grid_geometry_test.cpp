@@ -65,6 +65,10 @@ TEST(VoxelMap, ObjectsAndOccupancy) {
   EXPECT_TRUE(map.occupied(Index3(1, 0, 1)));
   EXPECT_EQ(map.occupied_count(), 1U);
   EXPECT_FALSE(map.occupied_or_outside_free(Index3(2, 0, 1)));
+  // By point: the voxel [0.5, 1) x [0, 0.5) x [0.5, 1) is the column's; outside the grid is free.
+  EXPECT_TRUE(map.occupied_at({0.75, 0.25, 0.75}));
+  EXPECT_FALSE(map.occupied_at({0.25, 0.25, 0.75}));
+  EXPECT_FALSE(map.occupied_at({1.5, 0.25, 0.75}));
   const std::vector<std::uint8_t> occupancy = map.occupancy();
   EXPECT_EQ(occupancy[map.geometry().index(1, 0, 1)], 1);
   EXPECT_EQ(std::count(occupancy.begin(), occupancy.end(), 1), 1);

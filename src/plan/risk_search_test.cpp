@@ -164,8 +164,9 @@ TEST(RiskSearch, PathToReproducesTheFieldsRisk) {
   EXPECT_GT(checked, 50U);
 }
 
-// The traverse-dependent elements make the search approximate (cited-methods §3.4); on small
-// grids it must never beat the exhaustive optimum, and it lands close to it.
+// The traverse-dependent elements make the search approximate ([Xiao2020risk: the planner,
+// Algorithm 2]); on small grids it must never beat the exhaustive optimum, and it lands close to
+// it.
 TEST(RiskSearch, TraverseAwareSearchAgainstExhaustiveSearch) {
   auto rng = make_rng(23);
   double worst_gap = 0.0;

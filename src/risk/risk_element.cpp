@@ -67,8 +67,8 @@ class ActionLengthElement final : public RiskElement {
 };
 
 // The angle between a_i and a_{i−1}, in [0, pi]: a heading change, not the norm |a_i − a_{i−1}|
-// (§3.3: 0.02 for 45° and 0.04 for 90° is linear in the angle). 0 before s_2 and when either
-// action is a zero step (no heading).
+// ([Xiao2020risk: elements to probabilities]: 0.02 for 45° and 0.04 for 90° is linear in the
+// angle). 0 before s_2 and when either action is a zero step (no heading).
 class TurnElement final : public RiskElement {
  public:
   explicit TurnElement(ProbabilityMapping mapping)

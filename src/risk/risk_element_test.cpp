@@ -18,7 +18,8 @@
 namespace tava {
 namespace {
 
-constexpr double kVoxel = 0.4;  // the staircase's voxel edge (cited-methods §3.5)
+constexpr double kVoxel =
+    0.4;  // the staircase's voxel edge ([Xiao2020tava: the staircase demonstration])
 
 // The paper profile's element: these tests check the worked examples' magnitudes per 0.4 m state.
 std::unique_ptr<RiskElement> paper_element(RiskElementKind kind) {
@@ -75,7 +76,9 @@ TEST(ActionLengthElement, DiagonalStepsAreAtLeastSqrt2TimesRiskier) {
   const auto face_diagonal = path_through({{0, 0, 0}, {1, 1, 0}});
   const auto space_diagonal = path_through({{0, 0, 0}, {1, 1, 1}});
   const double r_orthogonal = element->probability(orthogonal);
-  EXPECT_NEAR(r_orthogonal, 0.04, 1e-15);  // the staircase tables' 0.4 m step (§3.5)
+  EXPECT_NEAR(
+      r_orthogonal, 0.04,
+      1e-15);  // the staircase tables' 0.4 m step ([Xiao2020tava: the staircase demonstration])
   EXPECT_GE(element->probability(face_diagonal), std::sqrt(2.0) * r_orthogonal - 1e-15);
   EXPECT_GE(element->probability(space_diagonal), std::sqrt(3.0) * r_orthogonal - 1e-15);
   EXPECT_NEAR(element->probability(face_diagonal), 0.0566, 1e-4);  // printed as .06
@@ -94,8 +97,10 @@ TEST(TurnElement, IsLinearInTheHeadingChange) {
   const auto reversal = path_through({{0, 0, 0}, {1, 0, 0}, {0, 0, 0}});
   EXPECT_EQ(element->probability(straight), 0.0);
   EXPECT_NEAR(element->quantity(turn_45), std::numbers::pi / 4, 1e-15);
-  EXPECT_NEAR(element->probability(turn_45), 0.02, 1e-15);  // §3.3
-  EXPECT_NEAR(element->probability(turn_90), 0.04, 1e-15);  // §3.3
+  EXPECT_NEAR(element->probability(turn_45), 0.02,
+              1e-15);  // [Xiao2020risk: elements to probabilities]
+  EXPECT_NEAR(element->probability(turn_90), 0.04,
+              1e-15);  // [Xiao2020risk: elements to probabilities]
   EXPECT_NEAR(element->probability(turn_90), 2.0 * element->probability(turn_45), 1e-15);
   EXPECT_NEAR(element->probability(turn_90_up), element->probability(turn_90), 1e-15);
   EXPECT_NEAR(element->quantity(reversal), std::numbers::pi, 1e-15);

@@ -15,9 +15,10 @@ namespace {
 
 using Table = std::vector<std::vector<double>>;
 
-// cited-methods §3.5: the staircase paths' per-state tables, one row per state, columns
-// Dist, Vis, ActLen, Turn, TetLen, Contacts. The printed tables merge equal rows ("1–3",
-// "4–5"); they are expanded here. The last value of each printed row is the state risk column.
+// [Xiao2020tava: the staircase demonstration]: the staircase paths' per-state tables, one row per
+// state, columns Dist, Vis, ActLen, Turn, TetLen, Contacts. The printed tables merge equal rows
+// ("1–3", "4–5"); they are expanded here. The last value of each printed row is the state risk
+// column.
 struct PrintedRow {
   std::vector<double> element_risk;
   double printed_state_risk;
@@ -59,8 +60,9 @@ Table state_column(const std::vector<PrintedRow>& rows) {
 }
 
 TEST(WorkedExample, Table3Point1) {
-  // cited-methods §3.3, Table 3.1: 12 states of a 2-D grid path; the listed values are failure
-  // probabilities (the digest notes the column header says otherwise). One element per state.
+  // [Xiao2020risk: elements to probabilities], Table 3.1: 12 states of a 2-D grid path; the listed
+  // values are failure probabilities (the digest notes the column header says otherwise). One
+  // element per state.
   const Table failures = {{0.01}, {0},    {0},    {0.04}, {0.04}, {0.02},
                           {0.11}, {0.05}, {0.03}, {0.03}, {0.06}, {0.07}};
   const PathRisk path = evaluate_risk_table(failures);
@@ -78,8 +80,8 @@ TEST(WorkedExample, Table3Point1) {
 // - From the per-element columns Eq 3.7 gives 0.7143 and 0.5752: the paper's printed 0.714 and
 //   0.575 exactly.
 // - From the rounded state-risk column it gives 0.7166 and 0.5769, the 0.717 and 0.577 of the
-//   digest's recomputation (cited-methods §3.5 [I]) and of issue 5: the difference from the
-//   paper is the rounding of the printed column, not an error in the paper.
+//   digest's recomputation ([Xiao2020tava: the staircase demonstration] [I]) and of issue 5: the
+//   difference from the paper is the rounding of the printed column, not an error in the paper.
 TEST(WorkedExample, StaircaseStateRiskColumnIsTheProductNotTheSum) {
   for (const auto& rows : {red_path(), green_path()}) {
     for (const PrintedRow& row : rows) {
@@ -123,8 +125,8 @@ TEST(WorkedExample, StaircasePathRisksFromThePrintedStateColumn) {
 }
 
 TEST(WorkedExample, StaircaseUtilityChoosesGreen) {
-  // §3.5: red reward 1.0, green 0.9; utility = reward / risk. The paper prints 1.401 and 1.565
-  // and chose green, although red's reward is higher.
+  // [Xiao2020tava: the staircase demonstration]: red reward 1.0, green 0.9; utility = reward /
+  // risk. The paper prints 1.401 and 1.565 and chose green, although red's reward is higher.
   const double red_risk = evaluate_risk_table(element_table(red_path())).risk;
   const double green_risk = evaluate_risk_table(element_table(green_path())).risk;
   const double red_utility = 1.0 / red_risk;
@@ -136,9 +138,10 @@ TEST(WorkedExample, StaircaseUtilityChoosesGreen) {
   const double red_printed = evaluate_risk_table(state_column(red_path())).risk;
   const double green_printed = evaluate_risk_table(state_column(green_path())).risk;
   EXPECT_GT(0.9 / green_printed, 1.0 / red_printed);
-  // cited-methods §3.5 says red would look safer under an additive state risk; these tables do
-  // not bear that out: red's printed state risks sum to 1.18 and green's to 0.81 (red is longer).
-  // What an additive risk gets wrong here is the magnitude: a sum above 1 is no probability.
+  // [Xiao2020tava: the staircase demonstration] says red would look safer under an additive state
+  // risk; these tables do not bear that out: red's printed state risks sum to 1.18 and green's to
+  // 0.81 (red is longer). What an additive risk gets wrong here is the magnitude: a sum above 1 is
+  // no probability.
   double red_sum = 0.0;
   for (const auto& row : state_column(red_path())) {
     red_sum += row[0];

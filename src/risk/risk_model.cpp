@@ -45,36 +45,43 @@ void require_max_risk(double max_risk) {
   }
 }
 
-// The paper profile: per-state constants on the staircase's 0.4 m voxels (§3.5), each
-// reproducing a magnitude of the worked examples, as noted. The papers publish no constants
-// (cited-methods §3.3); [I] marks a choice of ours where nothing is published.
+// The paper profile: per-state constants on the staircase's 0.4 m voxels ([Xiao2020tava: the
+// staircase demonstration]), each reproducing a magnitude of the worked examples, as noted. The
+// papers publish no constants
+// ([Xiao2020risk: elements to probabilities]); [I] marks a choice of ours where nothing is
+// published.
 RiskConfig paper_profile() {
   RiskConfig config;
-  // Clearance, m. §3.3 and the staircase tables (§3.5) show 0.01–0.04 per state: 0.04 at the
-  // inflated obstacles' boundary, falling linearly to 0.01 at 1.2 m (three 0.4 m voxels) [I].
+  // Clearance, m. [Xiao2020risk: elements to probabilities] and the staircase tables
+  // ([Xiao2020tava: the staircase demonstration]) show 0.01–0.04 per state: 0.04 at the inflated
+  // obstacles' boundary, falling linearly to 0.01 at 1.2 m (three 0.4 m voxels) [I].
   config.obstacle_distance.mapping =
       TrapezoidMapping{.c = 0.0, .d = 1.2, .peak = 0.04, .base = 0.01};
   // Mean isovist length, m. The staircase tables show 0–0.04: 0.04 at 1 m or less, falling to 0
   // at 3 m (the open centre of a 6 m wide stairwell) [I].
   config.visibility.mapping = TrapezoidMapping{.c = 1.0, .d = 3.0, .peak = 0.04, .base = 0.0};
   // |a_i|, m. The staircase tables give 0.04 for an orthogonal 0.4 m step (and 0.05–0.06 for
-  // longer ones); proportional, so a diagonal is √2 (a space diagonal √3) times riskier, as §3.2
-  // asks ("at least √2").
+  // longer ones); proportional, so a diagonal is √2 (a space diagonal √3) times riskier, as
+  // [Xiao2020risk: the risk universe] asks ("at least √2").
   config.action_length.mapping = ProportionalMapping::through(0.04, 0.4);
-  // Turn angle, rad. §3.3: 0.02 for a 45° and 0.04 for a 90° heading change. The staircase
-  // tables print 0.05 for their turns, whose angles are not published (0.05 is a 112.5° turn
-  // here); we keep the only published angle-to-risk pair.
+  // Turn angle, rad. [Xiao2020risk: elements to probabilities]: 0.02 for a 45° and 0.04 for a 90°
+  // heading change. The staircase tables print 0.05 for their turns, whose angles are not published
+  // (0.05 is a 112.5° turn here); we keep the only published angle-to-risk pair.
   config.turn.mapping = ProportionalMapping::through(0.02, deg_to_rad(45.0));
   // Static + effective tether length, m. The staircase tables rise from 0.01 at take-off to 0.04
-  // at the viewpoints, about 5 m of tether from the reel: 0.04 per 5 m, proportional (§3.3).
+  // at the viewpoints, about 5 m of tether from the reel: 0.04 per 5 m, proportional
+  // ([Xiao2020risk: elements to probabilities]).
   config.tether_length.mapping = ProportionalMapping::through(0.04, 5.0);
-  // Number of tether contacts. Table 3.1: 0.03 per state with one contact; proportional (§3.3).
+  // Number of tether contacts. Table 3.1: 0.03 per state with one contact; proportional
+  // ([Xiao2020risk: elements to probabilities]).
   config.contact_count.mapping = ProportionalMapping::through(0.03, 1.0);
   // Elevation above the active anchor, rad. Not published: the staircase flights used position
-  // control to avoid the singularity (§3.5). 0 below 70°, rising to 0.1 at 85° and above [I].
+  // control to avoid the singularity ([Xiao2020tava: the staircase demonstration]). 0 below 70°,
+  // rising to 0.1 at 85° and above [I].
   config.motion_singularity.mapping =
       TrapezoidMapping{.a = deg_to_rad(70.0), .b = deg_to_rad(85.0), .peak = 0.1, .base = 0.0};
-  // The staircase's 0.4 m voxels (§3.5), on which the constants above are per state.
+  // The staircase's 0.4 m voxels ([Xiao2020tava: the staircase demonstration]), on which the
+  // constants above are per state.
   config.calibration_step = 0.4;
   // Prunes only hopeless states: with these magnitudes 19 m of open flight is already 0.998.
   config.max_risk = 0.999;

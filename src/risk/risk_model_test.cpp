@@ -61,7 +61,8 @@ TEST(RiskModel, DefaultHasTheSevenElementsInOrder) {
 
 TEST(RiskModel, DisabledElementsAreLeftOut) {
   RiskConfig config;
-  config.motion_singularity.enabled = false;  // the paper's six (§3.5)
+  config.motion_singularity.enabled =
+      false;  // the paper's six ([Xiao2020tava: the staircase demonstration])
   config.visibility.enabled = false;
   const RiskModel model(config);
   EXPECT_EQ(model.element_names(),
@@ -206,7 +207,8 @@ TEST(RiskProfiles, NamesAndTheDefault) {
   EXPECT_EQ(RiskModel().max_risk(), field.max_risk);
   EXPECT_EQ(RiskModel().calibration_step(), field.calibration_step);
   const RiskConfig paper = risk_profile(RiskProfile::kPaper);
-  EXPECT_EQ(paper.calibration_step, 0.4);  // the staircase's voxels (§3.5)
+  EXPECT_EQ(paper.calibration_step,
+            0.4);  // the staircase's voxels ([Xiao2020tava: the staircase demonstration])
   EXPECT_EQ(paper.max_risk, 0.999);
   EXPECT_EQ(RiskModel(paper).max_risk(), 0.999);
   EXPECT_NE(paper.action_length.mapping, field.action_length.mapping);

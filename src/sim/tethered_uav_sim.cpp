@@ -560,10 +560,11 @@ Telemetry TetheredUavSim::sense() {
       (chord.x() == 0.0 && chord.y() == 0.0) ? 0.0 : std::atan2(chord.y(), chord.x());
   telemetry.azimuth = wrap_angle(azimuth + config_.angle_noise * standard_normal(noise_rng_));
 
-  // Attitude: yaw, then the lean that balances the tether's pull (cited-methods §1.3). The
-  // tether pulls the UAV back toward its anchor with the horizontal tension H and down with
-  // H times the slope at the UAV end (at most the free segment's weight), so the thrust leans
-  // away from the anchor: F = H h + (G + vertical pull) z, h the horizontal unit away from it.
+  // Attitude: yaw, then the lean that balances the tether's pull ([Xiao2018loc: the free-body
+  // diagram for tension]). The tether pulls the UAV back toward its anchor with the horizontal
+  // tension H and down with H times the slope at the UAV end (at most the free segment's weight),
+  // so the thrust leans away from the anchor: F = H h + (G + vertical pull) z, h the horizontal
+  // unit away from it.
   Vec3 thrust(0.0, 0.0, config_.uav_weight);
   const bool airborne = state_ == FlightState::kTakingOff || state_ == FlightState::kFlying ||
                         state_ == FlightState::kLanding;

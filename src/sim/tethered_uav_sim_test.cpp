@@ -94,7 +94,8 @@ void fly_path(TetheredUavSim& sim, const std::vector<Vec3>& path) {
 
 // Hover stability: with no commands the UAV stays within 0.2-0.4 m of where it holds (95th
 // percentile of the distance from its mean), the Fotokite's published hover stability
-// (cited-methods §1.5: localization errors under 0.4 m are the vehicle's own hover stability).
+// ([Xiao2018loc: reported results]: localization errors under 0.4 m are the vehicle's own hover
+// stability).
 TEST(TetheredUavSim, HoverWanderMatchesThePublishedStability) {
   for (const std::uint64_t seed : {1, 2, 3, 4}) {
     SimConfig config;
@@ -277,7 +278,7 @@ TEST(TetheredUavSim, RateCommandsActInTetherCoordinates) {
 }
 
 // The sag: read as a straight tether (the arc along the sensed tangent), the UAV is placed too
-// high, and more so the longer the tether (cited-methods §1.5).
+// high, and more so the longer the tether ([Xiao2018loc: reported results]).
 TEST(TetheredUavSim, StraightReadingIsHighAndWorsensWithLength) {
   TetheredUavSim sim = make_sim(iros_column().map, calm_config());
   ASSERT_TRUE(test_support::take_off(sim));
@@ -305,8 +306,8 @@ TEST(TetheredUavSim, StraightReadingIsHighAndWorsensWithLength) {
   }
 }
 
-// cited-methods §2.5: flying behind the cardboard shaft, the tether wraps its vertical edges;
-// coming back, it unwraps.
+// [Xiao2018plan: reported results]: flying behind the cardboard shaft, the tether wraps its
+// vertical edges; coming back, it unwraps.
 void check_wrap_and_release(bool slip) {
   SimConfig config = calm_config();
   config.contact_slip = slip;

@@ -35,12 +35,6 @@ Vec3 snapped_to_contact_lattice(const Vec3& point) {
   return (point / kContactLattice).array().round().matrix() * kContactLattice;
 }
 
-// Whether a point lies in a free voxel (outside the grid is free).
-bool in_free_voxel(const VoxelMap& map, const Vec3& point) {
-  const std::optional<Index3> voxel = map.geometry().voxel_containing(point);
-  return !voxel || !map.occupied(*voxel);
-}
-
 // The contact for a tether grazing the cube [box_min, box_max]: the cube's point nearest the
 // last free tether, moved `offset` out of every face that the tether passed outside of or
 // touched, so it lies in free space beside the cube. Touching counts because a line of sight
@@ -67,7 +61,7 @@ Vec3 place_contact(const VoxelMap& map, const Vec3& anchor,
   }
   for (const Vec3& candidate : {contact, nearest.segment_point}) {
     const Vec3 on_lattice = snapped_to_contact_lattice(candidate);
-    if (in_free_voxel(map, on_lattice) && line_of_sight(map, anchor, on_lattice)) {
+    if (!map.occupied_at(on_lattice) && line_of_sight(map, anchor, on_lattice)) {
       return on_lattice;
     }
   }
@@ -277,14 +271,14 @@ ContactPlanAttempt try_plan_contacts(const VoxelMap& map, const Vec3& reel,
   if (!reel.allFinite()) {
     throw std::invalid_argument("plan_contacts: the reel must be finite");
   }
-  if (!in_free_voxel(map, reel)) {
+  if (map.occupied_at(reel)) {
     throw std::invalid_argument("plan_contacts: the reel lies in an occupied voxel");
   }
   for (std::size_t index = 0; index < path.size(); ++index) {
     if (!path[index].allFinite()) {
       throw std::invalid_argument(fmt::format("plan_contacts: waypoint {} is not finite", index));
     }
-    if (!in_free_voxel(map, path[index])) {
+    if (map.occupied_at(path[index])) {
       throw std::invalid_argument(
           fmt::format("plan_contacts: waypoint {} lies in an occupied voxel", index));
     }

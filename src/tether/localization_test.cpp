@@ -18,8 +18,8 @@ namespace {
 constexpr double kHalfPi = std::numbers::pi / 2.0;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// cited-methods §1.4: sensed elevation, chord elevation (deg) and chord / arc, independent
-// of the catenary parameter.
+// [Xiao2018loc: the catenary model]: sensed elevation, chord elevation (deg) and chord / arc,
+// independent of the catenary parameter.
 struct PublishedRow {
   double sensed_deg;
   double chord_deg;

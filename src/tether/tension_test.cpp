@@ -13,7 +13,7 @@
 namespace tava {
 namespace {
 
-constexpr double kWeight = 6.0;  // N, cited-methods §1.3
+constexpr double kWeight = 6.0;  // N, [Xiao2018loc: the free-body diagram for tension]
 
 // The thrust of a hovering UAV whose tether pulls back toward the anchor with horizontal
 // tension H and tangent elevation theta (azimuth phi from the anchor toward the UAV): it
@@ -45,7 +45,7 @@ TEST(TensionFromLean, RecoversTheTensionThatBalancesTheUav) {
 
 TEST(TensionFromLean, TheClosedFormOfTheDigest) {
   // T = G cos(beta) / sin(beta - theta) and H = T cos(theta), for a lean beta above the
-  // horizontal in the tether's plane (cited-methods §1.3).
+  // horizontal in the tether's plane ([Xiao2018loc: the free-body diagram for tension]).
   const double beta = 80.0 * std::numbers::pi / 180.0;
   const double theta = 45.0 * std::numbers::pi / 180.0;
   const Vec3 axis(std::cos(beta), 0.0, std::sin(beta));

@@ -63,9 +63,9 @@ TEST(TriangleBox, SegmentsAndPointsAreTrianglesToo) {
                                     kUnitCenter, kUnitHalf));
 }
 
-// The rule of the IROS paper (cited-methods §2.3): an obstacle is confined when it is in the
-// triangle in each of the three axis projections. Here per voxel, a square against a triangle
-// in each plane, by the 2-D separating axis test.
+// The rule of the IROS paper ([Xiao2018plan: contact-point planning, Algorithm 4]): an obstacle is
+// confined when it is in the triangle in each of the three axis projections. Here per voxel, a
+// square against a triangle in each plane, by the 2-D separating axis test.
 bool confined_in_three_projections(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& center,
                                    const Vec3& half_size) {
   for (int dropped = 0; dropped < 3; ++dropped) {

@@ -14,8 +14,8 @@
 namespace tava {
 namespace {
 
-// The Fotokite code's point-at-POI formulas (cited-methods §7.4) in its own frame: x forward,
-// y up, z = -(our y). Its gimbal pitch is positive looking down.
+// The Fotokite code's point-at-POI formulas ([Fotokite: point-at-target view control]) in its own
+// frame: x forward, y up, z = -(our y). Its gimbal pitch is positive looking down.
 struct FotokiteView {
   double yaw;
   double pitch_down;

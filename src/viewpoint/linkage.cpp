@@ -1,4 +1,4 @@
-// UPGMA by the nearest-neighbour chain, with SciPy's post-processing (design §5).
+// UPGMA by the nearest-neighbour chain, with SciPy's post-processing (docs/architecture.md).
 //
 // What is matched, and why the result equals scipy.cluster.hierarchy.linkage(y, 'average')
 // even with ties (SciPy 1.10, `_hierarchy.nn_chain` and `label`):

@@ -1,5 +1,5 @@
 # IROS column: the flight volume of the tether contact-planning experiments (Xiao et al.,
-# IROS 2018; cited-methods.md §2.5 "Reported results", planners in §2.2 and §2.3).
+# IROS 2018; [Xiao2018plan: reported results], planners in [Xiao2018plan: the ray-casting planner] and [Xiao2018plan: contact-point planning]).
 #
 # What it models: the motion-capture volume, 3.3 x 3.3 x 2.97 m, with one square cardboard
 # shaft of 0.33 x 0.33 m in its centre. Cardboard was chosen so that tether contact is safe,

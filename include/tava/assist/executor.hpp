@@ -1,6 +1,6 @@
 // The executor: flies a planned path on a tethered vehicle, closing the loop on tether-based
-// localization only (cited-methods §2.4). It sees the vehicle through TetheredVehicle, never
-// the simulator, and holds position when its inputs go bad.
+// localization only ([Xiao2018plan: the shifting-origin executor]). It sees the vehicle through
+// TetheredVehicle, never the simulator, and holds position when its inputs go bad.
 #pragma once
 
 #include <functional>

@@ -1,4 +1,4 @@
-// Measures of how well a flight followed its path (cited-methods §2.5, §5).
+// Measures of how well a flight followed its path ([Xiao2018plan: reported results]).
 #pragma once
 
 #include <cstddef>

@@ -6,7 +6,7 @@
 
 namespace tava {
 
-// Exit codes of the `tava` command (design §5).
+// Exit codes of the `tava` command (docs/architecture.md).
 enum class ExitCode : int {
   kOk = 0,
   kUsage = 2,       // bad command line

@@ -1,4 +1,4 @@
-// Planar poses and the task frame (design §3).
+// Planar poses and the task frame (docs/architecture.md).
 #pragma once
 
 #include "tava/core/types.hpp"

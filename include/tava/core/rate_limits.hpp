@@ -1,4 +1,5 @@
-// The rate limits of a tethered UAV: what its controllers may command (cited-methods §8).
+// The rate limits of a tethered UAV: what its controllers may command ([Fotokite: the SDK
+// interface]).
 #pragma once
 
 namespace tava {

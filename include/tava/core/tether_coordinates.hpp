@@ -1,4 +1,4 @@
-// Tether coordinates (L, theta, phi) relative to a reel or contact point (design §3).
+// Tether coordinates (L, theta, phi) relative to a reel or contact point (docs/architecture.md).
 //
 //   L     = |p|                 length of the straight tether segment
 //   theta = asin(z / L)         elevation, up from the horizontal plane

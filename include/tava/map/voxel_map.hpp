@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,11 @@ class VoxelMap {
   // Occupied test that treats voxels outside the grid as free, as every field does.
   bool occupied_or_outside_free(const Index3& voxel) const {
     return geometry_.contains(voxel) && occupied(voxel);
+  }
+  // Whether the voxel containing a point is occupied (a point outside the grid is free).
+  bool occupied_at(const Vec3& point) const {
+    const std::optional<Index3> voxel = geometry_.voxel_containing(point);
+    return voxel && occupied(*voxel);
   }
 
   // Fills a voxel with an object (or frees it with kFreeSpace). A later object overwrites an

@@ -1,8 +1,8 @@
 // The baselines of the risk-aware planner: a plain 26-connected Dijkstra over voxels, with an
 // additive cost per step. With zero state costs and unit length weight it is the shortest
 // path; with each state's risk as its cost it is the conventional additive state-risk planner
-// that the paper compares against (cited-methods §3.4, Fig 4.7). It is also the performance
-// reference of the min-risk field (same grid, same moves).
+// that the paper compares against ([Xiao2020risk: the planner, Algorithm 2], Fig 4.7). It is also
+// the performance reference of the min-risk field (same grid, same moves).
 #pragma once
 
 #include <cstdint>

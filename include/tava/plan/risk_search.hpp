@@ -1,4 +1,5 @@
-// The minimum-risk field: Dijkstra over direction-augmented states (cited-methods §3.4).
+// The minimum-risk field: Dijkstra over direction-augmented states ([Xiao2020risk: the planner,
+// Algorithm 2]).
 //
 // A path's risk is risk(P) = 1 - prod_i prod_k (1 - r_k(s_0..s_i)); in logs, a sum of
 // c = -log(1 - r) terms, which a Dijkstra search can minimize. Each voxel is split into 27

@@ -1,5 +1,5 @@
 // Choosing where to fly: over the viewpoint candidates, the best utility = reward / risk of
-// the minimum-risk path there (cited-methods §3.5, §4).
+// the minimum-risk path there ([Xiao2020tava: the staircase demonstration]).
 #pragma once
 
 #include <cstddef>

@@ -1,8 +1,9 @@
 // Functions from a risk element's quantity (metres, radians, a count) to the probability that
-// the element causes a failure at a state (cited-methods §3.3). The papers name the shapes —
-// proportional for action length, turn, tether length and contacts; a fuzzy membership function
-// converted proportionally for distance and visibility — but publish no constants, so every
-// parameter here is configuration (config/risk-field.yaml, config/risk-paper.yaml).
+// the element causes a failure at a state ([Xiao2020risk: elements to probabilities]). The papers
+// name the shapes — proportional for action length, turn, tether length and contacts; a fuzzy
+// membership function converted proportionally for distance and visibility — but publish no
+// constants, so every parameter here is configuration (config/risk-field.yaml,
+// config/risk-paper.yaml).
 #pragma once
 
 #include <limits>

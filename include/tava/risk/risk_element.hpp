@@ -1,5 +1,5 @@
 // Risk elements: what can make the tethered UAV fail at a state of its path, and how likely
-// that is given the path so far (cited-methods §3.1–3.2).
+// that is given the path so far ([Xiao2020risk: the risk definition and universe]).
 //
 // A path is a sequence of states s_0..s_n. Element k gives r_k(s_0..s_i), the probability that
 // it causes a failure at state i given that s_0..s_{i−1} were finished. Elements come in three
@@ -34,11 +34,13 @@ std::string_view category_name(RiskCategory category);  // "locale", "action", "
 // are the benign values (open space, no tether), so a field the caller forgets carries no risk.
 struct RiskState {
   Vec3 position = Vec3::Zero();  // the UAV's centre, world frame, metres
-  // Distance to the closest obstacle relative to the flight tolerance (§3.2): distance from the
-  // UAV's centre to the nearest obstacle minus the UAV's radius, metres. 0 on the boundary of
-  // the inflated obstacles, negative inside it; +inf when no obstacle is in range.
+  // Distance to the closest obstacle relative to the flight tolerance ([Xiao2020risk: the risk
+  // universe]): distance from the UAV's centre to the nearest obstacle minus the UAV's radius,
+  // metres. 0 on the boundary of the inflated obstacles, negative inside it; +inf when no obstacle
+  // is in range.
   double clearance = std::numeric_limits<double>::infinity();
-  // Mean isovist length: the mean free ray length around the state (§3.2), metres.
+  // Mean isovist length: the mean free ray length around the state ([Xiao2020risk: the risk
+  // universe]), metres.
   double visibility = std::numeric_limits<double>::infinity();
   double tether_length = 0.0;  // static + effective tether length at this state, metres
   int contact_count = 0;       // tether contacts at this state (the reel is not one)
@@ -89,8 +91,8 @@ class RiskElement {
   ProbabilityMapping mapping_;
 };
 
-// The seven built-in elements of the tethered UAV: the paper's six (§3.5) and the motion
-// singularity (§3.2).
+// The seven built-in elements of the tethered UAV: the paper's six ([Xiao2020tava: the staircase
+// demonstration]) and the motion singularity ([Xiao2020risk: the risk universe]).
 enum class RiskElementKind {
   kObstacleDistance,  // locale: clearance, metres
   kVisibility,        // locale: mean isovist length, metres
@@ -98,9 +100,10 @@ enum class RiskElementKind {
   kTurn,              // action: angle between a_i and a_{i−1}, radians in [0, pi] (0 before s_2)
   kTetherLength,      // traverse: static + effective tether length, metres
   kContactCount,      // traverse: number of tether contacts
-  // traverse: elevation above the active anchor, radians. §3.2 lists the singularity as a
-  // locale element because it measured elevation above the reel; above the active contact, which
-  // depends on the path, it is a traverse element (with no contacts it is a function of s_i).
+  // traverse: elevation above the active anchor, radians. [Xiao2020risk: the risk universe] lists
+  // the singularity as a locale element because it measured elevation above the reel; above the
+  // active contact, which depends on the path, it is a traverse element (with no contacts it is a
+  // function of s_i).
   kMotionSingularity,
 };
 inline constexpr std::size_t kRiskElementKindCount = 7;

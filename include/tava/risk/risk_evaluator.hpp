@@ -1,4 +1,4 @@
-// The risk of a path, exactly as cited-methods Eq 3.7 defines it:
+// The risk of a path, exactly as [Xiao2019phd: Eq 3.7] defines it:
 //   risk(P) = 1 − Π_i Π_k (1 − r_k(s_0..s_i)),
 // with the per-state, per-element breakdown. Products are taken as sums of log1p(−r), so many
 // small probabilities lose no accuracy (a naive product of 1 − 1e-18 is exactly 1).
@@ -29,8 +29,9 @@ struct PathRisk {
 PathRisk evaluate_path_risk(const RiskModel& model, std::span<const RiskState> path);
 
 // The same from given probabilities: element_risk[i][k] is r_k at state i (the worked examples
-// of §3.3 and §3.5). Rows may differ in length. Throws std::invalid_argument for a probability
-// outside [0, 1] or NaN, naming its state and column.
+// of [Xiao2020risk: elements to probabilities] and [Xiao2020tava: the staircase demonstration]).
+// Rows may differ in length. Throws std::invalid_argument for a probability outside [0, 1] or NaN,
+// naming its state and column.
 PathRisk evaluate_risk_table(const std::vector<std::vector<double>>& element_risk);
 
 // 1 − Π (1 − p) over `probabilities`, each in [0, 1] (std::invalid_argument otherwise).

@@ -1,4 +1,4 @@
-// A scenario: the map, the robots and the tasks of one deployment (design §4).
+// A scenario: the map, the robots and the tasks of one deployment (docs/architecture.md).
 #pragma once
 
 #include <optional>

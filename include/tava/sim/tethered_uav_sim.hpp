@@ -34,8 +34,8 @@ struct SimConfig {
   double gust_rate = 0.0;            // gusts per second (Poisson); 0: none
   double gust_strength = 0.3;        // peak displacement of a gust, metres
   double gust_duration = 1.0;        // seconds
-  double tether_density = 0.0061;    // kg/m (cited-methods §1.4)
-  double uav_weight = 6.0;           // N (cited-methods §1.3)
+  double tether_density = 0.0061;    // kg/m ([Xiao2018loc: the catenary model])
+  double uav_weight = 6.0;           // N ([Xiao2018loc: the free-body diagram for tension])
   double horizontal_tension = 0.19;  // N, horizontal tension of the free segment; calibrated
                                      // in docs/validation.md to the published straight-model
                                      // localization error

@@ -1,4 +1,5 @@
-// Contact planning and relaxation along a waypoint path (cited-methods §2.3, Algorithm 4).
+// Contact planning and relaxation along a waypoint path ([Xiao2018plan: contact-point planning,
+// Algorithm 4], Algorithm 4).
 //
 // Walking the waypoints, the planner pushes a contact when the segment from the active anchor
 // to the next waypoint loses line of sight, and pops the active contact when the anchor below

@@ -1,4 +1,5 @@
-// The tether's contact points, from the reel to the active one (cited-methods §2.4).
+// The tether's contact points, from the reel to the active one ([Xiao2018plan: the shifting-origin
+// executor]).
 #pragma once
 
 #include <cstddef>

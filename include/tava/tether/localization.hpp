@@ -1,4 +1,5 @@
-// Tether-based localization: straight-tether and catenary models (cited-methods §1).
+// Tether-based localization: straight-tether and catenary models ([Xiao2018loc: tether-based
+// localization]).
 //
 // Sensors: the reel's encoder gives the tether's arc length; an angle sensor at the UAV gives
 // the tether's elevation and azimuth at the UAV end (tangent to the tether there). With a
@@ -62,13 +63,14 @@ double catenary_sensed_elevation(double chord_elevation);
 TetherCoordinates chord_of_free_segment(const TetherCoordinates& sensed, LocalizationModel model,
                                         double catenary_parameter = kStraightCatenary);
 // The inverse: the arc length and sensed angles a chord produces (for commanding positions,
-// since the encoder measures arc length, cited-methods §1.4 Eq 5.18).
+// since the encoder measures arc length, [Xiao2018loc: the catenary model] Eq 5.18).
 TetherCoordinates sensed_of_free_segment(const TetherCoordinates& chord, LocalizationModel model,
                                          double catenary_parameter = kStraightCatenary);
 
 // How far the free length (arc length minus the static length) may fall below zero before a
 // reading counts as contradicting the stack, metres: about three encoder ticks (one tick is
-// 2.85 mm, cited-methods §8), so encoder noise with the UAV at its anchor does not hold it.
+// 2.85 mm, [Fotokite: the SDK interface]), so encoder noise with the UAV at its anchor does not
+// hold it.
 inline constexpr double kFreeLengthTolerance = 0.01;
 
 // The UAV's position from a reading, in the world frame: the static length is subtracted from

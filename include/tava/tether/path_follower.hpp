@@ -1,7 +1,7 @@
 // One control tick of waypoint following on tether-based localization alone: update the
 // contact stack, localize, run the motion primitive toward the current waypoint and keep the
-// camera on the task (cited-methods §2.4, §5, §7.4). Free of vehicle types: the executor in
-// `assist` feeds it telemetry and sends its commands.
+// camera on the task ([Xiao2018plan: the shifting-origin executor]). Free of vehicle types: the
+// executor in `assist` feeds it telemetry and sends its commands.
 #pragma once
 
 #include <cstddef>
@@ -20,7 +20,7 @@
 namespace tava {
 
 // The straight obstacle edge a planned contact lies on, from one end to the other: a taut
-// tether slides along it (cited-methods §2.5 names the sliding as an error cause).
+// tether slides along it ([Xiao2018plan: reported results] names the sliding as an error cause).
 struct ContactEdge {
   Vec3 low = Vec3::Zero();
   Vec3 high = Vec3::Zero();

@@ -1,6 +1,6 @@
-// Tether-based motion primitives (cited-methods §5): position control by three independent
-// loops on (L, theta, phi), velocity control through the inverse Jacobian, and the composite
-// the benchmarking paper proposed (position control inside a cone around the singularity
+// Tether-based motion primitives ([Xiao2019prim: motion primitives]): position control by three
+// independent loops on (L, theta, phi), velocity control through the inverse Jacobian, and the
+// composite the benchmarking paper proposed (position control inside a cone around the singularity
 // above the active anchor).
 #pragma once
 

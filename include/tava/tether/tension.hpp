@@ -1,4 +1,5 @@
-// The tether's tension from the free-body diagram of the hovering UAV (cited-methods §1.3).
+// The tether's tension from the free-body diagram of the hovering UAV ([Xiao2018loc: the free-body
+// diagram for tension]).
 //
 // Tension is not measured. In hover the thrust F balances the UAV's weight G and the tether's
 // pull T, which acts along the tether's tangent at the UAV, back toward the anchor:
@@ -28,8 +29,9 @@ double horizontal_tension_from_lean(const Vec3& thrust_axis, double elevation, d
                                     double uav_weight);
 
 struct TensionEstimateConfig {
-  double uav_weight = 6.0;         // N, the UAV's weight G (cited-methods §1.3)
-  double tether_density = 0.0061;  // kg/m, rho (cited-methods §1.4)
+  double uav_weight =
+      6.0;  // N, the UAV's weight G ([Xiao2018loc: the free-body diagram for tension])
+  double tether_density = 0.0061;  // kg/m, rho ([Xiao2018loc: the catenary model])
   double prior_tension = 0.19;     // N, H before any sample is trusted (the reel's nominal
                                    // tension; the simulator's default, docs/validation.md)
   double time_constant = 2.0;      // s, of the low-pass on H

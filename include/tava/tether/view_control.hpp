@@ -1,5 +1,5 @@
-// View control: camera yaw and gimbal pitch kept on the task point (cited-methods §7.4).
-// Roll stays level: it is never actuated, so the video stays upright.
+// View control: camera yaw and gimbal pitch kept on the task point ([Fotokite: point-at-target view
+// control]). Roll stays level: it is never actuated, so the video stays upright.
 #pragma once
 
 #include "tava/core/rate_limits.hpp"

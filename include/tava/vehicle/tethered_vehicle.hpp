@@ -1,6 +1,6 @@
 // The tethered UAV as tava sees it: telemetry in, rate commands out, take-off and landing.
-// Close to the Fotokite Pro's command set (cited-methods §8) so a hardware adapter can map
-// it one to one; the adapter converts the SDK's conventions (elevation from gravity, encoder
+// Close to the Fotokite Pro's command set ([Fotokite: the SDK interface]) so a hardware adapter can
+// map it one to one; the adapter converts the SDK's conventions (elevation from gravity, encoder
 // ticks, azimuth from the initialization heading) into these.
 #pragma once
 

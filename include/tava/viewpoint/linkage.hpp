@@ -1,6 +1,7 @@
 // Agglomerative hierarchical clustering with average linkage (UPGMA), the inconsistency
-// coefficient and flat clusters, in the SciPy/MATLAB conventions (design §5, `tava cluster`).
-// A general tool: any number of samples and dimensions, ties and duplicate points included.
+// coefficient and flat clusters, in the SciPy/MATLAB conventions (docs/architecture.md, `tava
+// cluster`). A general tool: any number of samples and dimensions, ties and duplicate points
+// included.
 #pragma once
 
 #include <Eigen/Core>

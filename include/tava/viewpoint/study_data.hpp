@@ -1,5 +1,5 @@
 // The viewpoint study's inputs: the viewpoints on the hemisphere around the task and the
-// subjects' trials (design §4, docs/formats.md "Study data"), read strictly from CSV.
+// subjects' trials (docs/architecture.md, docs/formats.md "Study data"), read strictly from CSV.
 #pragma once
 
 #include <cstddef>
