@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Flies the paper's deployments as `tava assist` acceptance runs (issue 5) and writes their
+"""Flies the paper's deployments as `tava assist` acceptance runs and writes their
 table into docs/validation.md, between the mission-validation markers (appended at the end of
 the file when they are absent; nothing outside them is touched).
 
@@ -75,7 +75,7 @@ SEEDS = range(1, 7)
 
 def main():
     arguments = validation_arguments(__doc__.split("\n\n")[0])
-    lines = [BEGIN, "", "## The assist mission: acceptance runs (issue 5)", "",
+    lines = [BEGIN, "", "## The assist mission: acceptance runs", "",
              paragraph(f"Measured on {source_state()} by `make validate` "
                        "(`scripts/validate_missions.py`; do not edit between the markers), "
                        "seed 1, the simulator's defaults (hover wander 0.1 m per axis, "

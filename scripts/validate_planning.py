@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Compares the risk-aware planner with its conventional baselines (issue 5; [Xiao2020risk: the planner, Algorithm 2], Fig 4.7, where the additive state-risk Dijkstra's path has risk 0.31 and the formal
+"""Compares the risk-aware planner with its conventional baselines ([Xiao2020risk: the planner, Algorithm 2], Fig 4.7, where the additive state-risk Dijkstra's path has risk 0.31 and the formal
 planner's 0.14 under Eq 3.7) and writes the table into docs/validation.md, between the
 planning-validation markers (appended at the end of the file when they are absent; nothing
 outside them is touched).
@@ -107,7 +107,7 @@ def rows(results):
 
 
 def table(chosen, best_reward):
-    lines = [BEGIN, "", "## Risk-aware planning against its baselines (issue 5)", "",
+    lines = [BEGIN, "", "## Risk-aware planning against its baselines", "",
              paragraph(f"Measured {datetime.date.today().isoformat()} on {source_state()} by "
                        "`make validate` (`scripts/validate_planning.py`; do not edit between "
                        "the markers). For every task of the shipped scenarios, `tava plan "

@@ -94,7 +94,7 @@ def mean(values):
 
 
 def render(localization_rows, primitive_results, contact_results, failures):
-    lines = [BEGIN, "", "## Tethered motion in the simulator (issue 4)", "",
+    lines = [BEGIN, "", "## Tethered motion in the simulator", "",
              "Written by `make validate` (scripts/validate_tether.py) with the simulator's "
              "defaults (`SimConfig` in include/tava/sim/tethered_uav_sim.hpp): hover wander "
              "0.1 m per axis (correlation 1.5 s), encoder noise 3 mm, angle noise 0.005 rad, "
@@ -123,9 +123,8 @@ def render(localization_rows, primitive_results, contact_results, failures):
     lines += ["", f"Improvement of the half-catenary (`catenary`): "
               f"{100 * (straight - catenary) / straight:.1f} % (published 31.12 %). The "
               "horizontal tension of the simulated tether (0.19 N) is the one constant fitted to "
-              "the published straight-model error (in stop 6, from 5 s holds that had not "
-              "settled); the catenary figures are predictions. The two-ended catenary "
-              "(`two-ended`, the default since stop 8), with its tension from the free-body "
+              "the published straight-model error; the catenary figures are predictions. The two-ended catenary "
+              "(`two-ended`, the default), with its tension from the free-body "
               f"diagram: {100 * (straight - two_ended) / straight:.1f} % better than straight; "
               "what is left is the hover wander's mean over 5 s and the settling.", ""]
     if failures:
