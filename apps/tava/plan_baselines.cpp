@@ -33,6 +33,8 @@ ContactPlannerConfig tether_rule_of(const PlanningWorld& world, const RiskSearch
   ContactPlannerConfig contacts = search.contacts;
   contacts.max_tether_length = std::min(contacts.max_tether_length, world.max_tether_length);
   if (contacts.clearance == nullptr) contacts.clearance = world.tether_clearance;
+  if (contacts.wrap_margin == nullptr) contacts.wrap_margin = world.wrap_margin;
+  contacts.edge_end_margin = std::max(contacts.edge_end_margin, world.edge_end_margin);
   return contacts;
 }
 

@@ -20,6 +20,9 @@ PlanningSetup::PlanningSetup(const LoadedMap& loaded)
   inflated_ = inflate_obstacles(loaded.map, distance_, loaded.scenario.uav.radius);
   tether_clearance_ = TetherClearance(loaded.map, loaded.scenario.uav.tether_margin,
                                       {loaded.scenario.ugv.reel_position()});
+  wrap_margin_ =
+      WrapMargin(loaded.map, loaded.scenario.uav.wrap_margin,
+                 loaded.scenario.uav.approach_wrap_margin, {loaded.scenario.ugv.reel_position()});
   fields_ms_ = milliseconds_since(clock);
 }
 
@@ -33,7 +36,9 @@ PlanningWorld PlanningSetup::world() const {
                        scenario.uav.radius,
                        scenario.uav.max_tether_length,
                        model_.exposure_for_step(distance_.geometry.resolution),
-                       &tether_clearance_};
+                       &tether_clearance_,
+                       &wrap_margin_,
+                       scenario.uav.edge_end_margin};
 }
 
 Vec3 PlanningSetup::default_start() const {
@@ -153,6 +158,7 @@ nlohmann::json plan_json(const LoadedMap& loaded, const PlanningSetup& setup, co
       {"path", waypoints},
       {"max_contacts", plan.contacts.max_contact_count},
       {"contact_events", plan.contacts.events.size()},
+      {"wrap_margin_m", plan.wrap_margin},
       {"candidates", views.quality.candidates.size()},
       {"alternatives", alternatives},
       {"search",

@@ -9,6 +9,7 @@
 #include "tava/map/tether_margin.hpp"
 #include "tava/plan/task_planner.hpp"
 #include "tava/risk/risk_model.hpp"
+#include "tava/tether/wrap_margin.hpp"
 #include "tava/viewpoint/quality_map.hpp"
 
 namespace tava::cli {
@@ -49,6 +50,7 @@ class PlanningSetup {
   ScalarField distance_;
   ScalarField visibility_;
   TetherClearance tether_clearance_;  // uav.tether_margin around objects that forbid contact
+  WrapMargin wrap_margin_;  // uav.wrap_margin, approach_wrap_margin: from edges a plan runs past
   InflatedMask inflated_;
   RiskModel model_;
   double fields_ms_ = 0.0;

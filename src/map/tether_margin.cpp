@@ -10,8 +10,8 @@
 
 namespace tava {
 
-VoxelMap with_tether_margin(const VoxelMap& map, double margin,
-                            const std::vector<Vec3>& keep_free) {
+VoxelMap with_tether_margin(const VoxelMap& map, double margin, const std::vector<Vec3>& keep_free,
+                            GrownObjects grown_objects) {
   if (!std::isfinite(margin) || margin < 0.0) {
     throw std::invalid_argument("with_tether_margin: the margin must be finite and >= 0");
   }
@@ -34,7 +34,8 @@ VoxelMap with_tether_margin(const VoxelMap& map, double margin,
     for (int j = 0; j < grid.dims.y(); ++j) {
       for (int k = 0; k < grid.dims.z(); ++k) {
         const ObjectId object = map.object_at(Index3(i, j, k));
-        if (object == kFreeSpace || map.object(object).tether_contact_allowed) {
+        if (object == kFreeSpace || (grown_objects == GrownObjects::kForbiddingContact &&
+                                     map.object(object).tether_contact_allowed)) {
           continue;
         }
         for (int di = -reach; di <= reach; ++di) {

@@ -14,7 +14,7 @@ namespace {
 
 // The slow reference: each free voxel against every voxel of the map, in C order, with the
 // cube-to-cube distance computed from the cubes' corners.
-VoxelMap reference_margin(const VoxelMap& map, double margin) {
+VoxelMap reference_margin(const VoxelMap& map, double margin, GrownObjects which) {
   VoxelMap grown = map;
   const GridGeometry& grid = map.geometry();
   for (std::size_t free = 0; free < grid.voxel_count(); ++free) {
@@ -25,7 +25,8 @@ VoxelMap reference_margin(const VoxelMap& map, double margin) {
         grid.center(grid.voxel_of_index(free)) - Vec3::Constant(0.5 * grid.resolution);
     for (std::size_t other = 0; other < grid.voxel_count(); ++other) {
       const ObjectId object = map.object_at(other);
-      if (object == kFreeSpace || map.object(object).tether_contact_allowed) {
+      if (object == kFreeSpace || (which == GrownObjects::kForbiddingContact &&
+                                   map.object(object).tether_contact_allowed)) {
         continue;
       }
       const Vec3 low =
@@ -59,10 +60,13 @@ TEST(TetherMargin, MatchesTheReferenceOnRandomMaps) {
       with_allowed.set(index, map.object_at(index));
     }
     for (const double margin : {0.05, 0.1, 0.15, 0.25}) {
-      SCOPED_TRACE(testing::Message() << "trial " << trial << ", margin " << margin);
-      const VoxelMap fast = with_tether_margin(with_allowed, margin);
-      const VoxelMap slow = reference_margin(with_allowed, margin);
-      ASSERT_EQ(fast.voxels(), slow.voxels());
+      for (const GrownObjects which : {GrownObjects::kForbiddingContact, GrownObjects::kAll}) {
+        SCOPED_TRACE(testing::Message() << "trial " << trial << ", margin " << margin
+                                        << (which == GrownObjects::kAll ? ", all" : ""));
+        const VoxelMap fast = with_tether_margin(with_allowed, margin, {}, which);
+        const VoxelMap slow = reference_margin(with_allowed, margin, which);
+        ASSERT_EQ(fast.voxels(), slow.voxels());
+      }
     }
   }
 }

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <string>
 #include <utility>
@@ -186,10 +187,36 @@ std::vector<Vec3> tether_points(const PlannedWaypoint& waypoint) {
   return points;
 }
 
+// Whether the UAV at `end` can move `reach` square to its free segment from `anchor`, any of
+// 32 ways, without the taut tether entering an obstacle past the anchor's own edges (the first
+// `own` metres): an edge the plan does not wrap stays that far off. Moves that end inside an
+// obstacle are collisions, not wraps, and are not counted.
+bool keeps_wrap_margin(const Checker& checker, const Vec3& anchor, const Vec3& end, double reach,
+                       double own) {
+  constexpr int kWays = 32;
+  const Vec3 axis = (end - anchor).normalized();
+  const Vec3 first = axis.unitOrthogonal();
+  const Vec3 second = axis.cross(first);
+  for (int way = 0; way < kWays; ++way) {
+    const double angle = 2.0 * std::numbers::pi * way / kWays;
+    const Vec3 moved = end + reach * (std::cos(angle) * first + std::sin(angle) * second);
+    if (checker.penetrates(moved, moved + Vec3::Constant(1e-9))) continue;
+    const Vec3 unit = (moved - anchor).normalized();
+    if ((moved - anchor).norm() > own && checker.penetrates(anchor + own * unit, moved)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 // Every safety rule of a plan, checked without the planner's code. Returns the first breach.
 // `skip`: how far from an anchor the margin holds (the planner's TetherClearance::anchor_skip).
+// `wrap_margin`: how far the UAV keeps from wrapping an edge its plan does not wrap (checked a
+// little inside it: the planner tries 16 ways at the full margin, this 32 at 95 % of it), past
+// `wrap_skip` from the anchor (WrapMargin::anchor_skip).
 std::string independent_breach(const VoxelMap& map, const ContactPlan& plan, double radius,
-                               double margin, double skip, double max_tether_length) {
+                               double margin, double skip, double wrap_margin, double wrap_skip,
+                               double max_tether_length) {
   const Checker checker(map);
   const GridGeometry& grid = map.geometry();
   const Vec3 map_low = grid.origin;
@@ -234,6 +261,10 @@ std::string independent_breach(const VoxelMap& map, const ContactPlan& plan, dou
       }
     }
     if (length > max_tether_length + 1e-9) return at + "the tether is too long";
+    if (wrap_margin > 0.0 && !keeps_wrap_margin(checker, points[points.size() - 2], position,
+                                                0.95 * wrap_margin, wrap_skip)) {
+      return at + "a move of the UAV within the wrap margin wraps an edge the plan does not";
+    }
     for (std::size_t c = 1; c < waypoint.stack.size(); ++c) {
       const ContactPoint& contact = waypoint.stack[c];
       if (contact.object == kFreeSpace || !map.object(contact.object).tether_contact_allowed) {
@@ -249,6 +280,11 @@ std::string independent_breach(const VoxelMap& map, const ContactPlan& plan, dou
                                                         std::max(chord.squaredNorm(), 1e-18),
                                                     0.0, 1.0);
       const Vec3 inward = foot - contact.point;
+      // A chord through the contact's own edge (the planner sets contacts 2 mm out across both
+      // faces) is a tie: the taut tether touches that edge, wrapped or not, where the plan has
+      // it. Lattice points line up so on a reel at whole metres (low-reel below).
+      constexpr double kThroughTheEdge = 0.005;
+      if (inward.norm() <= kThroughTheEdge) continue;
       const Vec3 corner = contact.point + std::min(0.01, inward.norm()) * inward.normalized();
       if (inward.norm() <= 0.01 || !checker.triangle_hits_obstacle(before, corner, after)) {
         return at + "contact " + std::to_string(c) + " is slack: a taut tether releases it";
@@ -328,6 +364,7 @@ Tally check_plan_to(const ScenarioWorld& world, const Vec3& start, const Index3&
       << label;
   EXPECT_EQ(independent_breach(world.map, plan.contacts, world.scenario.uav.radius,
                                world.scenario.uav.tether_margin, world.clearance.anchor_skip(),
+                               plan.wrap_margin, world.wrap_margin.anchor_skip(),
                                world.scenario.uav.max_tether_length),
             "")
       << label;
@@ -416,6 +453,7 @@ TEST(PlanSafety, TheCheckerFindsAContactThatOnlyTheMarginHolds) {
                                 margin_rule.uav_radius,
                                 margin_rule.max_tether_length,
                                 margin_rule.state_exposure,
+                                nullptr,
                                 nullptr};
   ViewpointCandidate candidate;
   candidate.voxel = *world.map.geometry().voxel_containing(Vec3(5.76, 0.59, 1.24));
@@ -426,8 +464,40 @@ TEST(PlanSafety, TheCheckerFindsAContactThatOnlyTheMarginHolds) {
   const TaskPlan plan = plan_task(as_before, world.model, world.hover_point(), {candidate}, reward);
   const std::string breach = independent_breach(
       world.map, plan.contacts, world.scenario.uav.radius, world.scenario.uav.tether_margin,
-      world.clearance.anchor_skip(), world.scenario.uav.max_tether_length);
+      world.clearance.anchor_skip(), 0.0, 0.0, world.scenario.uav.max_tether_length);
   EXPECT_NE(breach.find("slack"), std::string::npos) << breach;
+}
+
+// Without the wrap margins, the plan to this grasp-sensor view flies its last waypoints above the
+// blue column with the free tether 2–7 cm of UAV motion from wrapping its top edge, 7 cm at the
+// viewpoint (in the simulator it wrapped, and the estimate jumped 1.6 m). The checker finds
+// that; with the margins the planner finds another way there, which keeps them.
+TEST(PlanSafety, TheCheckerFindsATetherThatGrazesAnEdgeItDoesNotWrap) {
+  const ScenarioWorld world("indoor-mockup");
+  ASSERT_GT(world.scenario.uav.wrap_margin, 0.08);
+  PlanningWorld without_margin = world.planning();
+  without_margin.wrap_margin = nullptr;
+  ViewpointCandidate candidate;
+  candidate.voxel = *world.map.geometry().voxel_containing(Vec3(5.05, 3.35, 2.05));
+  candidate.position = world.map.geometry().center(candidate.voxel);
+  candidate.reward = 1.0;
+  const ScalarField reward{world.map.geometry(),
+                           std::vector<float>(world.map.geometry().voxel_count(), 1.0F)};
+  const TaskPlan plan =
+      plan_task(without_margin, world.model, world.hover_point(), {candidate}, reward);
+  const std::string breach = independent_breach(
+      world.map, plan.contacts, world.scenario.uav.radius, world.scenario.uav.tether_margin,
+      world.clearance.anchor_skip(), world.scenario.uav.wrap_margin,
+      world.wrap_margin.anchor_skip(), world.scenario.uav.max_tether_length);
+  EXPECT_NE(breach.find("wrap margin"), std::string::npos) << breach;
+  const TaskPlan kept =
+      plan_task(world.planning(), world.model, world.hover_point(), {candidate}, reward);
+  EXPECT_DOUBLE_EQ(kept.wrap_margin, world.scenario.uav.wrap_margin);
+  EXPECT_EQ(independent_breach(world.map, kept.contacts, world.scenario.uav.radius,
+                               world.scenario.uav.tether_margin, world.clearance.anchor_skip(),
+                               kept.wrap_margin, world.wrap_margin.anchor_skip(),
+                               world.scenario.uav.max_tether_length),
+            "");
 }
 
 // A start the reel does not see, and a reel just above a floor that forbids contact: refused

@@ -16,6 +16,8 @@
 #include "tava/core/error.hpp"
 #include "tava/core/tether_coordinates.hpp"
 #include "tava/map/ray_cast.hpp"
+#include "tava/tether/contact_edge.hpp"
+#include "tava/tether/wrap_margin.hpp"
 
 namespace tava::plan_detail::reference {
 namespace {
@@ -48,14 +50,21 @@ class Labels {
           static_cast<int>(nodes_[node].contacts) + 1 > config_.contacts.max_contacts) {
         return std::nullopt;
       }
-      if (!keeps_clearance(nodes_[node].point, contact.point, true)) return std::nullopt;
+      if (!keeps_clearance(nodes_[node].point, contact.point, true) ||
+          !clear_of_edge_ends(map_, {contact.point, contact.object},
+                              config_.contacts.edge_end_margin)) {
+        return std::nullopt;
+      }
       const std::uint32_t wrapped = intern(contact.point, contact.object, node);
       if (!sees(wrapped, to)) return std::nullopt;
       node = wrapped;
     }
     tether = tether_at(node, to);
     if (tether.length > config_.contacts.max_tether_length) return std::nullopt;
-    if (!keeps_clearance(nodes_[node].point, target, false)) return std::nullopt;
+    if (!keeps_clearance(nodes_[node].point, target, false) ||
+        !keeps_wrap_margin(nodes_[node].point, to)) {
+      return std::nullopt;
+    }
     return node;
   }
 
@@ -63,7 +72,8 @@ class Labels {
   bool may_start(std::size_t voxel) {
     if (!config_.traverse_aware) return true;
     return sees(0, voxel) && tether_at(0, voxel).length <= config_.contacts.max_tether_length &&
-           keeps_clearance(nodes_[0].point, center(voxel), false);
+           keeps_clearance(nodes_[0].point, center(voxel), false) &&
+           keeps_wrap_margin(nodes_[0].point, voxel);
   }
 
   TetherState tether_at(std::uint32_t node, std::size_t voxel) const {
@@ -99,6 +109,10 @@ class Labels {
   bool keeps_clearance(const Vec3& anchor, const Vec3& end, bool end_is_anchor) const {
     return config_.contacts.clearance == nullptr ||
            config_.contacts.clearance->violated_by(anchor, end, end_is_anchor) == kFreeSpace;
+  }
+  bool keeps_wrap_margin(const Vec3& anchor, std::size_t voxel) const {
+    return config_.contacts.wrap_margin == nullptr ||
+           !config_.contacts.wrap_margin->violated_by(anchor, center(voxel));
   }
   std::uint32_t intern(const Vec3& point, ObjectId object, std::uint32_t below) {
     const std::array<std::int64_t, 4> key = {below, std::bit_cast<std::int64_t>(point.x()),

@@ -1,5 +1,5 @@
-// A shipped or inline scenario with its fields, tether clearance and risk model, built as
-// `tava plan` builds them, for the planner's tests.
+// A shipped or inline scenario with its fields, tether clearance, wrap margin and risk model, built
+// as `tava plan` builds them, for the planner's tests.
 #pragma once
 
 #include <string>
@@ -12,6 +12,7 @@
 #include "tava/plan/task_planner.hpp"
 #include "tava/risk/risk_model.hpp"
 #include "tava/scenario/scenario.hpp"
+#include "tava/tether/wrap_margin.hpp"
 
 namespace tava::test_support {
 
@@ -22,6 +23,7 @@ struct ScenarioWorld {
   ScalarField visibility;
   InflatedMask free;
   TetherClearance clearance;
+  WrapMargin wrap_margin;  // refers to `map`: a ScenarioWorld is not copied
   RiskModel model;
 
   explicit ScenarioWorld(const std::string& name)
@@ -34,7 +36,11 @@ struct ScenarioWorld {
         visibility(compute_visibility_field(map, scenario.map.visibility)),
         free(inflate_obstacles(map, distance, scenario.uav.radius)),
         clearance(map, scenario.uav.tether_margin, {scenario.ugv.reel_position()}),
+        wrap_margin(map, scenario.uav.wrap_margin, scenario.uav.approach_wrap_margin,
+                    {scenario.ugv.reel_position()}),
         model(scenario.risk) {}
+  ScenarioWorld(const ScenarioWorld&) = delete;
+  ScenarioWorld& operator=(const ScenarioWorld&) = delete;
 
   PlanningWorld planning() const {
     return {map,
@@ -45,7 +51,9 @@ struct ScenarioWorld {
             scenario.uav.radius,
             scenario.uav.max_tether_length,
             model.exposure_for_step(distance.geometry.resolution),
-            &clearance};
+            &clearance,
+            &wrap_margin,
+            scenario.uav.edge_end_margin};
   }
   Vec3 hover_point() const {
     return scenario.ugv.reel_position() + Vec3(0, 0, scenario.uav.hover_height);

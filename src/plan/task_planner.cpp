@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "early_stop.hpp"
 #include "tava/core/error.hpp"
@@ -26,7 +28,8 @@ std::vector<Vec3> positions_of(const std::vector<FieldState>& path) {
 }
 
 // The tether of one waypoint, segment by segment (reel, contacts, UAV): through free space on
-// the real map, and keeping the clearance from objects that forbid contact.
+// the real map, keeping the clearance from objects that forbid contact, and the free segment
+// the wrap margin the world's rule applies.
 void validate_tether(const PlanningWorld& world, const PlannedWaypoint& waypoint, std::size_t n) {
   for (std::size_t c = 0; c < waypoint.stack.size(); ++c) {
     const Vec3& from = waypoint.stack[c].point;
@@ -36,13 +39,20 @@ void validate_tether(const PlanningWorld& world, const PlannedWaypoint& waypoint
       throw InfeasibleError(fmt::format("waypoint {}: the tether passes through '{}'", n,
                                         world.map.object(sight.blocker.object).name));
     }
-    if (world.tether_clearance == nullptr) continue;
-    if (const ObjectId object = world.tether_clearance->violated_by(from, to, !last);
-        object != kFreeSpace) {
-      throw InfeasibleError(fmt::format(
-          "waypoint {}: the tether passes within {} m of '{}', which does not allow tether "
-          "contact",
-          n, world.tether_clearance->margin(), world.map.object(object).name));
+    if (world.tether_clearance != nullptr) {
+      if (const ObjectId object = world.tether_clearance->violated_by(from, to, !last);
+          object != kFreeSpace) {
+        throw InfeasibleError(fmt::format(
+            "waypoint {}: the tether passes within {} m of '{}', which does not allow tether "
+            "contact",
+            n, world.tether_clearance->margin(), world.map.object(object).name));
+      }
+    }
+    if (last && world.wrap_margin != nullptr) {
+      if (const std::optional<WanderContact> edge = world.wrap_margin->violated_by(from, to)) {
+        throw InfeasibleError(
+            fmt::format("waypoint {}: {}", n, world.wrap_margin->describe(*edge)));
+      }
     }
   }
 }
@@ -101,22 +111,17 @@ void validate_plan(const PlanningWorld& world, const ContactPlan& plan) {
   }
 }
 
-TaskPlan plan_task(const PlanningWorld& world, const RiskModel& model, const Vec3& start,
-                   const std::vector<ViewpointCandidate>& candidates, const ScalarField& reward,
-                   const TaskPlannerConfig& config) {
-  const double exposure = model.exposure_for_step(world.distance.geometry.resolution);
-  if (std::abs(world.state_exposure - exposure) > 1e-12 * exposure) {
-    throw std::invalid_argument(
-        fmt::format("plan_task: the world's state exposure {} is not the risk model's {} for "
-                    "this grid",
-                    world.state_exposure, exposure));
-  }
-  RiskSearchConfig search = config.search;
-  search.max_risk = std::min(search.max_risk, model.max_risk());  // the tighter cap
-  if (search.contacts.clearance == nullptr) search.contacts.clearance = world.tether_clearance;
-  search.contacts.max_tether_length =
-      std::min(search.contacts.max_tether_length, world.max_tether_length);
-  const RiskStepCosts costs(model, world.distance, world.visibility, world.uav_radius);
+namespace {
+
+// The min-risk field with `search` and the ranked choices it gives; `plan` receives the search's
+// counts and times, added to what it has. InfeasibleError when no candidate is left, saying what
+// bounded the search.
+std::vector<ViewpointChoice> search_and_rank(const PlanningWorld& world, const RiskStepCosts& costs,
+                                             const Vec3& start,
+                                             const std::vector<ViewpointCandidate>& candidates,
+                                             const ScalarField& reward,
+                                             const TaskPlannerConfig& config,
+                                             RiskSearchConfig search, TaskPlan& plan) {
   // Stop the search once no candidate it has not settled can enter the ranking: the choices
   // are those of the full field (early_stop.hpp).
   plan_detail::ViewpointEarlyStop early_stop(world.free, candidates, config.selection);
@@ -138,15 +143,14 @@ TaskPlan plan_task(const PlanningWorld& world, const RiskModel& model, const Vec
   auto clock = std::chrono::steady_clock::now();
   const RiskField field =
       compute_risk_field(world.map, world.free, world.reel, start, costs, search);
-  TaskPlan plan;
-  plan.field_ms = milliseconds_since(clock);
-  plan.expanded_states = field.expanded_count();
+  plan.field_ms += milliseconds_since(clock);
+  plan.expanded_states += field.expanded_count();
   plan.reached_voxels = field.reached_voxel_count();
 
   clock = std::chrono::steady_clock::now();
   std::vector<ViewpointChoice> choices =
       select_viewpoints(field, candidates, reward, config.selection);
-  plan.selection_ms = milliseconds_since(clock);
+  plan.selection_ms += milliseconds_since(clock);
   if (choices.empty()) {
     const std::string none = fmt::format(
         "none of the {} viewpoint candidates is reachable from ({:.2f}, {:.2f}, {:.2f})",
@@ -162,18 +166,68 @@ TaskPlan plan_task(const PlanningWorld& world, const RiskModel& model, const Vec
     }
     const double margin =
         search.contacts.clearance != nullptr ? search.contacts.clearance->margin() : 0.0;
+    const WrapMargin* wrap = search.contacts.wrap_margin;
     throw InfeasibleError(fmt::format(
         "{} within the tether's {:.1f} m and its contact rules (at most {} contacts, only on "
-        "objects that allow them, {} m clear of the others); the risk cap max_risk={} refused "
-        "no step",
-        none, world.max_tether_length, search.contacts.max_contacts, margin, search.max_risk));
+        "objects that allow them, {} m clear of the others, the UAV {} m from wrapping an edge "
+        "the plan does not wrap, off corners and edge ends by {} m); the risk cap max_risk={} "
+        "refused no step",
+        none, world.max_tether_length, search.contacts.max_contacts, margin,
+        wrap != nullptr ? wrap->applied() : 0.0, search.contacts.edge_end_margin, search.max_risk));
+  }
+  return choices;
+}
+
+}  // namespace
+
+TaskPlan plan_task(const PlanningWorld& world, const RiskModel& model, const Vec3& start,
+                   const std::vector<ViewpointCandidate>& candidates, const ScalarField& reward,
+                   const TaskPlannerConfig& config) {
+  const double exposure = model.exposure_for_step(world.distance.geometry.resolution);
+  if (std::abs(world.state_exposure - exposure) > 1e-12 * exposure) {
+    throw std::invalid_argument(
+        fmt::format("plan_task: the world's state exposure {} is not the risk model's {} for "
+                    "this grid",
+                    world.state_exposure, exposure));
+  }
+  RiskSearchConfig search = config.search;
+  search.max_risk = std::min(search.max_risk, model.max_risk());  // the tighter cap
+  if (search.contacts.clearance == nullptr) search.contacts.clearance = world.tether_clearance;
+  if (search.contacts.wrap_margin == nullptr) search.contacts.wrap_margin = world.wrap_margin;
+  search.contacts.edge_end_margin =
+      std::max(search.contacts.edge_end_margin, world.edge_end_margin);
+  search.contacts.max_tether_length =
+      std::min(search.contacts.max_tether_length, world.max_tether_length);
+  const RiskStepCosts costs(model, world.distance, world.visibility, world.uav_radius);
+  TaskPlan plan;
+  std::vector<ViewpointChoice> choices;
+  WrapMargin approaching;
+  try {
+    choices = search_and_rank(world, costs, start, candidates, reward, config, search, plan);
+  } catch (const InfeasibleError& error) {
+    // Every wrap is approached through states closer to its edge than one search step: on a
+    // grid finer than the margin none could be planned. Once more with the approach margin.
+    const WrapMargin* rule = search.contacts.wrap_margin;
+    if (rule == nullptr || !(rule->approach_margin() < rule->applied())) throw;
+    const std::string first_reason = error.what();
+    approaching = rule->approaching();
+    search.contacts.wrap_margin = &approaching;
+    try {
+      choices = search_and_rank(world, costs, start, candidates, reward, config, search, plan);
+    } catch (const InfeasibleError&) {
+      throw InfeasibleError(first_reason);  // what bounded the search with the full margin
+    }
   }
   plan.best = std::move(choices.front());
   plan.alternatives.assign(std::make_move_iterator(choices.begin() + 1),
                            std::make_move_iterator(choices.end()));
   plan.contacts =
       plan_contacts(world.map, world.reel, positions_of(plan.best.path), search.contacts);
-  validate_plan(world, plan.contacts);
+  PlanningWorld as_planned = world;  // with the wrap margin the plan keeps
+  as_planned.wrap_margin = search.contacts.wrap_margin;
+  plan.wrap_margin =
+      search.contacts.wrap_margin != nullptr ? search.contacts.wrap_margin->applied() : 0.0;
+  validate_plan(as_planned, plan.contacts);
   plan.breakdown = evaluate_path_risk(model, risk_states_of(world, plan.contacts));
   plan.element_names = model.element_names();
   return plan;

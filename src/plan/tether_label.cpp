@@ -11,6 +11,8 @@
 #include "tava/core/point_text.hpp"
 #include "tava/core/tether_coordinates.hpp"
 #include "tava/map/ray_cast.hpp"
+#include "tava/tether/contact_edge.hpp"
+#include "tava/tether/wrap_margin.hpp"
 
 namespace tava::plan_detail {
 
@@ -117,6 +119,10 @@ std::optional<std::uint32_t> TetherLabels::wrap(std::uint32_t node, std::size_t 
           kFreeSpace) {
     return std::nullopt;
   }
+  if (!clear_of_edge_ends(map_, {contact.point, contact.object},
+                          config_.contacts.edge_end_margin)) {
+    return std::nullopt;
+  }
   const std::uint32_t wrapped = intern(contact.point, contact.object, node);
   if (!sees(wrapped, to)) return std::nullopt;  // a second wrap within one step
   return wrapped;
@@ -156,13 +162,19 @@ std::optional<std::string> TetherLabels::start_problem(std::size_t voxel) const 
     return fmt::format("the start {} needs {:.2f} m of tether; the reel holds {:.2f} m",
                        describe_point(start), tether.length, config_.contacts.max_tether_length);
   }
-  if (config_.contacts.clearance == nullptr) return std::nullopt;
-  if (const ObjectId object = config_.contacts.clearance->violated_by(nodes_[0].point, start);
-      object != kFreeSpace) {
-    return fmt::format(
-        "the tether from the reel to the start {} passes within {} m of '{}', which does not "
-        "allow tether contact",
-        describe_point(start), config_.contacts.clearance->margin(), map_.object(object).name);
+  if (config_.contacts.clearance != nullptr) {
+    if (const ObjectId object = config_.contacts.clearance->violated_by(nodes_[0].point, start);
+        object != kFreeSpace) {
+      return fmt::format(
+          "the tether from the reel to the start {} passes within {} m of '{}', which does not "
+          "allow tether contact",
+          describe_point(start), config_.contacts.clearance->margin(), map_.object(object).name);
+    }
+  }
+  if (const WrapMargin* rule = config_.contacts.wrap_margin) {
+    if (const std::optional<WanderContact> edge = rule->violated_by(nodes_[0].point, start)) {
+      return fmt::format("at the start {}, {}", describe_point(start), rule->describe(*edge));
+    }
   }
   return std::nullopt;
 }
@@ -171,8 +183,13 @@ bool TetherLabels::tether_allowed(std::uint32_t node, std::size_t voxel,
                                   const TetherState& tether) const {
   if (!config_.traverse_aware) return true;
   if (tether.length > config_.contacts.max_tether_length) return false;
-  return config_.contacts.clearance == nullptr ||
-         config_.contacts.clearance->violated_by(nodes_[node].point, center(voxel)) == kFreeSpace;
+  const Vec3 end = center(voxel);
+  if (config_.contacts.clearance != nullptr &&
+      config_.contacts.clearance->violated_by(nodes_[node].point, end) != kFreeSpace) {
+    return false;
+  }
+  return config_.contacts.wrap_margin == nullptr ||
+         !config_.contacts.wrap_margin->violated_by(nodes_[node].point, end);
 }
 
 TetherLabels::Outcome TetherLabels::finish(std::uint32_t node, std::size_t voxel,

@@ -35,9 +35,9 @@ UgvSpec read_ugv(const YamlReader& ugv) {
 }
 
 UavSpec read_uav(const YamlReader& uav) {
-  uav.expect_keys({"radius", "body_radius", "tether_margin", "max_tether_length",
-                   "max_elevation_rate", "max_azimuth_rate", "max_yaw_rate", "max_gimbal_rate",
-                   "max_reel_rate", "hover_height"});
+  uav.expect_keys({"radius", "body_radius", "tether_margin", "wrap_margin", "approach_wrap_margin",
+                   "edge_end_margin", "max_tether_length", "max_elevation_rate", "max_azimuth_rate",
+                   "max_yaw_rate", "max_gimbal_rate", "max_reel_rate", "hover_height"});
   const auto positive = std::mem_fn(&YamlReader::positive_number);
   UavSpec spec;
   spec.radius =
@@ -54,6 +54,17 @@ UavSpec read_uav(const YamlReader& uav) {
   spec.max_tether_length = uav.optional_or("max_tether_length", spec.max_tether_length, positive);
   spec.tether_margin = uav.optional_or("tether_margin", spec.tether_margin,
                                        std::mem_fn(&YamlReader::non_negative_number));
+  spec.wrap_margin = uav.optional_or("wrap_margin", spec.wrap_margin,
+                                     std::mem_fn(&YamlReader::non_negative_number));
+  spec.approach_wrap_margin = std::min(spec.approach_wrap_margin, spec.wrap_margin);
+  if (const std::optional<YamlReader> approach = uav.optional("approach_wrap_margin")) {
+    spec.approach_wrap_margin = approach->non_negative_number();
+    if (spec.approach_wrap_margin > spec.wrap_margin) {
+      approach->fail(fmt::format("must not exceed wrap_margin ({} m)", spec.wrap_margin));
+    }
+  }
+  spec.edge_end_margin = uav.optional_or("edge_end_margin", spec.edge_end_margin,
+                                         std::mem_fn(&YamlReader::non_negative_number));
   spec.max_elevation_rate =
       uav.optional_or("max_elevation_rate", spec.max_elevation_rate, positive);
   spec.max_azimuth_rate = uav.optional_or("max_azimuth_rate", spec.max_azimuth_rate, positive);

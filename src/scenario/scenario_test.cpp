@@ -405,14 +405,27 @@ TEST(ParseScenario, TheAirframeDefaultsWithinTheTolerance) {
   const Scenario scenario = parse_scenario(kValidScenario, "scenarios/test.yaml");
   EXPECT_DOUBLE_EQ(scenario.uav.body_radius, 0.2);  // radius 0.25 there
   EXPECT_DOUBLE_EQ(scenario.uav.tether_margin, UavSpec{}.tether_margin);
+  EXPECT_DOUBLE_EQ(scenario.uav.wrap_margin, UavSpec{}.wrap_margin);
+  EXPECT_DOUBLE_EQ(scenario.uav.approach_wrap_margin, UavSpec{}.approach_wrap_margin);
+  EXPECT_DOUBLE_EQ(scenario.uav.edge_end_margin, UavSpec{}.edge_end_margin);
   const Scenario small = parse_scenario(with_line(19, "  radius: 0.1"), "scenarios/test.yaml");
   EXPECT_DOUBLE_EQ(small.uav.body_radius, 0.1);  // never larger than the tolerance
   const Scenario given =
-      parse_scenario(with_line(19, "  radius: 0.4\n  body_radius: 0.15\n  tether_margin: 0"),
+      parse_scenario(with_line(19,
+                               "  radius: 0.4\n  body_radius: 0.15\n  tether_margin: 0\n"
+                               "  wrap_margin: 0.05\n  approach_wrap_margin: 0.02\n"
+                               "  edge_end_margin: 0"),
                      "scenarios/test.yaml");
   EXPECT_DOUBLE_EQ(given.uav.radius, 0.4);
   EXPECT_DOUBLE_EQ(given.uav.body_radius, 0.15);
   EXPECT_DOUBLE_EQ(given.uav.tether_margin, 0.0);
+  EXPECT_DOUBLE_EQ(given.uav.wrap_margin, 0.05);
+  EXPECT_DOUBLE_EQ(given.uav.approach_wrap_margin, 0.02);
+  EXPECT_DOUBLE_EQ(given.uav.edge_end_margin, 0.0);
+  // The default approach margin (0: plan as without the rule) fits under any wrap margin.
+  const Scenario tight =
+      parse_scenario(with_line(19, "  radius: 0.4\n  wrap_margin: 0.01"), "scenarios/test.yaml");
+  EXPECT_DOUBLE_EQ(tight.uav.approach_wrap_margin, 0.0);
 }
 
 TEST(ParseScenarioErrors, AirframeAndTetherMargin) {
@@ -422,6 +435,15 @@ TEST(ParseScenarioErrors, AirframeAndTetherMargin) {
                       {"key 'uav.body_radius'", "positive"}));
   EXPECT_TRUE(rejects(with_line(19, "  radius: 0.25\n  tether_margin: -0.1"), 20,
                       {"key 'uav.tether_margin'"}));
+  EXPECT_TRUE(rejects(with_line(19, "  radius: 0.25\n  wrap_margin: -0.01"), 20,
+                      {"key 'uav.wrap_margin'"}));
+  EXPECT_TRUE(rejects(with_line(19, "  radius: 0.25\n  approach_wrap_margin: nan"), 20,
+                      {"key 'uav.approach_wrap_margin'"}));
+  EXPECT_TRUE(rejects(with_line(19, "  radius: 0.25\n  edge_end_margin: -1"), 20,
+                      {"key 'uav.edge_end_margin'"}));
+  EXPECT_TRUE(
+      rejects(with_line(19, "  radius: 0.25\n  wrap_margin: 0.05\n  approach_wrap_margin: 0.1"), 21,
+              {"key 'uav.approach_wrap_margin'", "must not exceed wrap_margin"}));
 }
 
 }  // namespace

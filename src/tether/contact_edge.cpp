@@ -76,4 +76,14 @@ std::optional<ContactEdge> contact_edge_in(const VoxelMap& map, const ContactPoi
   return edge;
 }
 
+bool clear_of_edge_ends(const VoxelMap& map, const ContactPoint& contact, double margin) {
+  if (!(margin > 0.0)) return true;
+  const std::optional<ContactEdge> edge = contact_edge_in(map, contact);
+  if (!edge) return false;
+  const Vec3 span = edge->high - edge->low;
+  const double length = span.norm();
+  const double along = (contact.point - edge->low).dot(span) / length;
+  return along >= margin && length - along >= margin;
+}
+
 }  // namespace tava

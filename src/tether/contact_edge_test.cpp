@@ -62,5 +62,24 @@ TEST(ContactEdge, FacesCornersAndOtherObjectsHaveNoEdge) {
   EXPECT_FALSE(contact_edge_in(world.map, {Vec3(0.498, 1.002, 1.502), world.box}));
 }
 
+TEST(ContactEdge, ClearOfTheEndsOnlyAlongAnEdgeAwayFromItsEnds) {
+  const BoxMap world;
+  const auto clear = [&](const Vec3& point, double margin) {
+    return clear_of_edge_ends(world.map, {point, world.box}, margin);
+  };
+  // The vertical edge runs 0 to 1.5 m; the top edge along x from 0.5 to 1.0 m.
+  EXPECT_TRUE(clear(Vec3(0.498, 0.498, 0.73), 0.1));
+  EXPECT_TRUE(clear(Vec3(0.498, 0.498, 1.39), 0.1));
+  EXPECT_FALSE(clear(Vec3(0.498, 0.498, 1.41), 0.1));  // 9 cm below the top
+  EXPECT_FALSE(clear(Vec3(0.498, 0.498, 0.05), 0.1));  // at the floor end too
+  EXPECT_TRUE(clear(Vec3(0.75, 1.002, 1.502), 0.2));
+  EXPECT_FALSE(clear(Vec3(0.95, 1.002, 1.502), 0.1));
+  EXPECT_FALSE(clear(Vec3(0.498, 0.498, 1.502), 0.01));  // a corner has no edge
+  EXPECT_FALSE(clear(Vec3(0.498, 0.73, 0.73), 0.01));    // nor has a face
+  // Without a margin there is no rule.
+  EXPECT_TRUE(clear(Vec3(0.498, 0.498, 1.502), 0.0));
+  EXPECT_TRUE(clear(Vec3(0.95, 1.002, 1.502), 0.0));
+}
+
 }  // namespace
 }  // namespace tava

@@ -11,6 +11,8 @@
 #include "tava/core/error.hpp"
 #include "tava/core/point_text.hpp"
 #include "tava/map/ray_cast.hpp"
+#include "tava/tether/contact_edge.hpp"
+#include "tava/tether/wrap_margin.hpp"
 #include "tether/triangle_voxels.hpp"
 
 namespace tava {
@@ -148,6 +150,13 @@ class Planner {
             index, object_name(map_, contact.object), describe_point(contact.point)));
       }
       check_clearance(index, stack_.active().point, contact.point, true);
+      if (!clear_of_edge_ends(map_, {contact.point, contact.object}, config_.edge_end_margin)) {
+        throw InfeasibleError(fmt::format(
+            "waypoint {}: the tether would wrap '{}' at {}, within {} m of a corner or an edge's "
+            "end, where it slips off or round the corner (uav.edge_end_margin)",
+            index, object_name(map_, contact.object), describe_point(contact.point),
+            config_.edge_end_margin));
+      }
       stack_.push(contact.point, contact.object);
       plan_.events.push_back({ContactEvent::Kind::kPush, index, contact.point, contact.object,
                               stack_.contact_count()});
@@ -163,6 +172,7 @@ class Planner {
     planned.static_length = stack_.static_length();
     planned.effective_length = (waypoint - stack_.active().point).norm();
     check_clearance(index, stack_.active().point, waypoint, false);
+    check_wrap_margin(index, waypoint);
     const double total = planned.static_length + planned.effective_length;
     if (total > config_.max_tether_length) {
       throw InfeasibleError(fmt::format(
@@ -184,6 +194,16 @@ class Planner {
         "waypoint {}: the tether from {} passes within {} m of '{}', which does not allow "
         "tether contact",
         index, describe_point(anchor), config_.clearance->margin(), object_name(map_, object)));
+  }
+
+  // ContactPlannerConfig::wrap_margin on the free segment to the waypoint.
+  void check_wrap_margin(std::size_t index, const Vec3& waypoint) const {
+    if (config_.wrap_margin == nullptr) return;
+    const std::optional<WanderContact> edge =
+        config_.wrap_margin->violated_by(stack_.active().point, waypoint);
+    if (!edge) return;
+    throw InfeasibleError(
+        fmt::format("waypoint {}: {}", index, config_.wrap_margin->describe(*edge)));
   }
 
   const VoxelMap& map_;

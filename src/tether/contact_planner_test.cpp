@@ -14,6 +14,8 @@
 #include "tava/io/path_file.hpp"
 #include "tava/map/ray_cast.hpp"
 #include "tava/scenario/scenario.hpp"
+#include "tava/tether/contact_edge.hpp"
+#include "tava/tether/wrap_margin.hpp"
 
 namespace tava {
 namespace {
@@ -209,6 +211,56 @@ TEST(ContactPlanner, ForbiddenContactsAreInfeasibleAndNameTheObject) {
     fresh.set(index, map.object_at(index));
   }
   EXPECT_GE(plan_contacts(fresh, reel, path).max_contact_count, 1U);
+}
+
+// A free tether that passes the shaft's edge by centimetres, unwrapped: infeasible under a wrap
+// margin larger than the UAV motion that would wrap it, planned under a smaller one.
+TEST(ContactPlanner, AWaypointWhoseFreeTetherGrazesAnEdgeBreaksTheWrapMargin) {
+  const IrosColumn& column = iros_column();
+  // From the reel (0.33, 1.65, 0.15) past the shaft's near -y edge at (1.485, 1.485), 2 cm off.
+  const double past = 1.465;
+  const double at_edge = (1.485 - column.reel.x()) / (2.6 - column.reel.x());
+  const Vec3 waypoint(2.6, column.reel.y() + (past - column.reel.y()) / at_edge, 1.0);
+  ASSERT_TRUE(line_of_sight(column.map, column.reel, waypoint));
+  const WrapMargin wide(column.map, 0.1, 0.0, {column.reel});
+  ContactPlannerConfig config;
+  config.wrap_margin = &wide;
+  try {
+    plan_contacts(column.map, column.reel, {waypoint}, config);
+    FAIL() << "a tether grazing the shaft was planned";
+  } catch (const InfeasibleError& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(message.rfind("waypoint 0: the free tether would wrap 'cardboard-shaft'", 0), 0U)
+        << message;
+  }
+  const WrapMargin narrow(column.map, 0.01, 0.0, {column.reel});
+  config.wrap_margin = &narrow;
+  EXPECT_EQ(plan_contacts(column.map, column.reel, {waypoint}, config).max_contact_count, 0U);
+}
+
+// The shipped one-contact path wraps the shaft's vertical edge well inside its extent: planned
+// with any end margin below the distance to the nearer end, refused with one beyond it.
+TEST(ContactPlanner, ContactsNearAnEdgesEndBreakTheEndMargin) {
+  const IrosColumn& column = iros_column();
+  const std::vector<Vec3> path = shipped_path("one-contact-relax");
+  const ContactPlan plan = plan_contacts(column.map, column.reel, path);
+  ASSERT_FALSE(plan.events.empty());
+  const ContactEvent& push = plan.events.front();
+  const std::optional<ContactEdge> edge = contact_edge_in(column.map, {push.point, push.object});
+  ASSERT_TRUE(edge.has_value());
+  const double to_end = std::min((push.point - edge->low).norm(), (edge->high - push.point).norm());
+  ContactPlannerConfig config;
+  config.edge_end_margin = 0.9 * to_end;
+  EXPECT_EQ(plan_contacts(column.map, column.reel, path, config).events.size(), plan.events.size());
+  config.edge_end_margin = 1.1 * to_end;
+  try {
+    plan_contacts(column.map, column.reel, path, config);
+    FAIL() << "a contact within the end margin was planned";
+  } catch (const InfeasibleError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("uav.edge_end_margin"), std::string::npos) << message;
+    EXPECT_EQ(message.rfind("waypoint " + std::to_string(push.waypoint) + ":", 0), 0U) << message;
+  }
 }
 
 TEST(ContactPlanner, TheReelsTetherLengthAndContactCountAreLimits) {

@@ -13,13 +13,21 @@
 
 namespace tava {
 
+// Which objects with_tether_margin grows.
+enum class GrownObjects {
+  kForbiddingContact,  // those whose tether_contact_allowed is false
+  kAll,
+};
+
 // A copy of `map` in which every free voxel whose cube lies closer than `margin` metres to the
-// cube of a voxel of an object that forbids tether contact belongs to that object (the first
-// such object in C order, when two are near). Occupied voxels keep their object, and so do
-// the voxels containing `keep_free` (the reel: a tether must be able to leave it). Throws
-// std::invalid_argument on a negative or non-finite margin; 0 returns the map unchanged.
+// cube of a voxel of an object that forbids tether contact (or of any object, with kAll)
+// belongs to that object (the first such object in C order, when two are near). Occupied
+// voxels keep their object, and so do the voxels containing `keep_free` (the reel: a tether
+// must be able to leave it). Throws std::invalid_argument on a negative or non-finite margin;
+// 0 returns the map unchanged.
 VoxelMap with_tether_margin(const VoxelMap& map, double margin,
-                            const std::vector<Vec3>& keep_free = {});
+                            const std::vector<Vec3>& keep_free = {},
+                            GrownObjects grown = GrownObjects::kForbiddingContact);
 
 // The clearance a planned tether keeps: its straight segments may not come closer than the
 // margin to an object that forbids contact. This only rejects: where the tether wraps and

@@ -13,6 +13,7 @@
 #include "tava/plan/viewpoint_selection.hpp"
 #include "tava/risk/risk_evaluator.hpp"
 #include "tava/tether/contact_planner.hpp"
+#include "tava/tether/wrap_margin.hpp"
 
 namespace tava {
 
@@ -31,6 +32,11 @@ struct PlanningWorld {
   // The clearance planned tethers keep from objects that forbid contact (uav.tether_margin);
   // nullptr: none. It only rejects tethers, never changes where they wrap.
   const TetherClearance* tether_clearance = nullptr;
+  // The margin planned free tethers keep from wrapping edges they pass (uav.wrap_margin);
+  // nullptr: none. Like the clearance, it only rejects.
+  const WrapMargin* wrap_margin = nullptr;
+  // Planned contacts keep this far from corners and edge ends (uav.edge_end_margin), metres.
+  double edge_end_margin = 0.0;
 };
 
 struct TaskPlannerConfig {
@@ -48,11 +54,15 @@ struct TaskPlan {
   // (reward at the destination): the choices are the full field's, the counts smaller.
   std::size_t expanded_states = 0;
   std::size_t reached_voxels = 0;
-  double field_ms = 0.0;  // the min-risk field
+  // The wrap margin the plan keeps: the world's, or its approach margin where no plan could
+  // keep that (plan_task's second try), metres.
+  double wrap_margin = 0.0;
+  double field_ms = 0.0;  // the min-risk field (both tries, when there were two)
   double selection_ms = 0.0;
 };
 
-// Plans from `start` to the best reachable candidate. Throws InfeasibleError with the reason
+// Plans from `start` to the best reachable candidate, keeping the world's wrap margin or, where
+// no plan can, its approach margin (a second search). Throws InfeasibleError with the reason
 // when the start is not free, no candidate is reachable, or no plan passes validate_plan.
 TaskPlan plan_task(const PlanningWorld& world, const RiskModel& model, const Vec3& start,
                    const std::vector<ViewpointCandidate>& candidates, const ScalarField& reward,
@@ -65,7 +75,8 @@ std::vector<RiskState> risk_states_of(const PlanningWorld& world, const ContactP
 // The safety rules of a plan: every waypoint inside the map and free for the UAV's radius,
 // every segment clear of the inflated obstacles, the tether within its length, each of its
 // segments clear of the map's obstacles and of the tether clearance, and in contact only with
-// objects that allow it. Throws InfeasibleError naming the first breach.
+// objects that allow it; the free tether keeps the wrap margin its rule applies. Throws
+// InfeasibleError naming the first breach.
 void validate_plan(const PlanningWorld& world, const ContactPlan& plan);
 
 }  // namespace tava

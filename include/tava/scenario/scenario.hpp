@@ -47,19 +47,26 @@ struct UgvSpec {
 };
 
 struct UavSpec {
-  double radius = 0.3;               // flight tolerance: obstacles are inflated by this, metres
-  double body_radius = 0.2;          // the airframe's bounding sphere: what collides in the
-                                     // simulator, metres; at most `radius` (a smaller radius
-                                     // without a body_radius makes them equal)
-  double max_tether_length = 10.0;   // metres of tether on the reel
-  double tether_margin = 0.2;        // a planned tether passes objects that forbid contact by
-                                     // at least this, metres (tava/map/tether_margin.hpp)
-  double max_elevation_rate = 0.25;  // rad/s (Fotokite limit)
-  double max_azimuth_rate = 0.2;     // rad/s
-  double max_yaw_rate = 0.4;         // rad/s
-  double max_gimbal_rate = 0.3;      // rad/s
-  double max_reel_rate = 0.5;        // m/s of tether paid out or reeled in
-  double hover_height = 1.0;         // take-off climbs this far above the reel, metres
+  double radius = 0.3;                // flight tolerance: obstacles are inflated by this, metres
+  double body_radius = 0.2;           // the airframe's bounding sphere: what collides in the
+                                      // simulator, metres; at most `radius` (a smaller radius
+                                      // without a body_radius makes them equal)
+  double max_tether_length = 10.0;    // metres of tether on the reel
+  double tether_margin = 0.2;         // a planned tether passes objects that forbid contact by
+                                      // at least this, metres (tava/map/tether_margin.hpp)
+  double wrap_margin = 0.1;           // a planned free tether wraps an edge or keeps the UAV
+                                      // this far from wrapping it, metres
+                                      // (tava/tether/wrap_margin.hpp)
+  double approach_wrap_margin = 0.0;  // where no plan keeps wrap_margin (a wrap approached on
+                                      // a fine grid), the planner's second try keeps this, m
+  double edge_end_margin = 0.1;       // planned tether contacts lie on an edge this far from its
+                                      // ends, not at corners, metres (tava/tether/contact_edge.hpp)
+  double max_elevation_rate = 0.25;   // rad/s (Fotokite limit)
+  double max_azimuth_rate = 0.2;      // rad/s
+  double max_yaw_rate = 0.4;          // rad/s
+  double max_gimbal_rate = 0.3;       // rad/s
+  double max_reel_rate = 0.5;         // m/s of tether paid out or reeled in
+  double hover_height = 1.0;          // take-off climbs this far above the reel, metres
   RateLimits rate_limits() const {
     return {max_reel_rate, max_elevation_rate, max_azimuth_rate, max_yaw_rate, max_gimbal_rate};
   }

@@ -21,4 +21,10 @@ inline constexpr double kContactFaceTolerance = 0.1;
 std::optional<ContactEdge> contact_edge_in(const VoxelMap& map, const ContactPoint& contact,
                                            double face_tolerance = kContactFaceTolerance);
 
+// Whether a contact lies on an edge (contact_edge_in) at least `margin` metres from both its
+// ends: where a taut tether can slide along it without slipping off an end or round a corner
+// onto another edge, which the follower's single-edge model cannot follow. Always true for a
+// margin of 0 (no rule).
+bool clear_of_edge_ends(const VoxelMap& map, const ContactPoint& contact, double margin);
+
 }  // namespace tava

@@ -22,6 +22,8 @@
 
 namespace tava {
 
+class WrapMargin;  // tava/tether/wrap_margin.hpp
+
 struct ContactPlannerConfig {
   double graze_tolerance = 1e-4;  // bisection along a path segment stops this close, metres
   double contact_offset = 0.002;  // a contact sits this far outside the obstacle, metres
@@ -31,6 +33,12 @@ struct ContactPlannerConfig {
   // Planned tethers keep this clearance from objects that forbid contact (a path whose tether
   // would not is infeasible); nullptr: none, the physical rule alone (`tava risk eval`).
   const TetherClearance* clearance = nullptr;
+  // Planned free segments wrap an edge or keep the UAV this far from wrapping it (a path whose
+  // free tether would not is infeasible); nullptr: no such rule (`tava risk eval`).
+  const WrapMargin* wrap_margin = nullptr;
+  // Planned contacts lie on an edge at least this far from its ends, metres (a contact at a
+  // corner, or nearer an end, makes the path infeasible: clear_of_edge_ends); 0: anywhere.
+  double edge_end_margin = 0.0;
 };
 
 struct ContactEvent {
@@ -72,7 +80,9 @@ std::vector<PlannedWaypoint> waypoints_with_stack(const ContactStack& stack,
 // waypoint, non-finite coordinates, a reel or waypoint inside an occupied voxel, or a first
 // waypoint the reel does not see (the UAV takes off from the reel straight to waypoint 0, so
 // the tether starts straight). With config.clearance, InfeasibleError also when a tether
-// segment would pass an object that forbids contact within its margin.
+// segment would pass an object that forbids contact within its margin; with
+// config.wrap_margin, when a waypoint's free segment would wrap an edge the plan does not wrap
+// were the UAV to move less than that margin.
 ContactPlan plan_contacts(const VoxelMap& map, const Vec3& reel, const std::vector<Vec3>& path,
                           const ContactPlannerConfig& config = {});
 
