@@ -308,6 +308,18 @@ TEST(IndependentChecker, SegmentBoxDistanceAndTriangleOverlap) {
 
 // ---- The planner against both. ----
 
+// The plan from the hover point to the free voxel at `viewpoint`, its only candidate.
+TaskPlan plan_to_view(const ScenarioWorld& world, const PlanningWorld& planning,
+                      const Vec3& viewpoint) {
+  ViewpointCandidate candidate;
+  candidate.voxel = *world.map.geometry().voxel_containing(viewpoint);
+  candidate.position = world.map.geometry().center(candidate.voxel);
+  candidate.reward = 1.0;
+  const ScalarField reward{world.map.geometry(),
+                           std::vector<float>(world.map.geometry().voxel_count(), 1.0F)};
+  return plan_task(planning, world.model, world.hover_point(), {candidate}, reward);
+}
+
 struct Tally {
   int planned = 0;
   int refused = 0;
@@ -455,13 +467,7 @@ TEST(PlanSafety, TheCheckerFindsAContactThatOnlyTheMarginHolds) {
                                 margin_rule.state_exposure,
                                 nullptr,
                                 nullptr};
-  ViewpointCandidate candidate;
-  candidate.voxel = *world.map.geometry().voxel_containing(Vec3(5.76, 0.59, 1.24));
-  candidate.position = world.map.geometry().center(candidate.voxel);
-  candidate.reward = 1.0;
-  const ScalarField reward{world.map.geometry(),
-                           std::vector<float>(world.map.geometry().voxel_count(), 1.0F)};
-  const TaskPlan plan = plan_task(as_before, world.model, world.hover_point(), {candidate}, reward);
+  const TaskPlan plan = plan_to_view(world, as_before, Vec3(5.76, 0.59, 1.24));
   const std::string breach = independent_breach(
       world.map, plan.contacts, world.scenario.uav.radius, world.scenario.uav.tether_margin,
       world.clearance.anchor_skip(), 0.0, 0.0, world.scenario.uav.max_tether_length);
@@ -477,21 +483,14 @@ TEST(PlanSafety, TheCheckerFindsATetherThatGrazesAnEdgeItDoesNotWrap) {
   ASSERT_GT(world.scenario.uav.wrap_margin, 0.08);
   PlanningWorld without_margin = world.planning();
   without_margin.wrap_margin = nullptr;
-  ViewpointCandidate candidate;
-  candidate.voxel = *world.map.geometry().voxel_containing(Vec3(5.05, 3.35, 2.05));
-  candidate.position = world.map.geometry().center(candidate.voxel);
-  candidate.reward = 1.0;
-  const ScalarField reward{world.map.geometry(),
-                           std::vector<float>(world.map.geometry().voxel_count(), 1.0F)};
-  const TaskPlan plan =
-      plan_task(without_margin, world.model, world.hover_point(), {candidate}, reward);
+  const Vec3 viewpoint(5.05, 3.35, 2.05);
+  const TaskPlan plan = plan_to_view(world, without_margin, viewpoint);
   const std::string breach = independent_breach(
       world.map, plan.contacts, world.scenario.uav.radius, world.scenario.uav.tether_margin,
       world.clearance.anchor_skip(), world.scenario.uav.wrap_margin,
       world.wrap_margin.anchor_skip(), world.scenario.uav.max_tether_length);
   EXPECT_NE(breach.find("wrap margin"), std::string::npos) << breach;
-  const TaskPlan kept =
-      plan_task(world.planning(), world.model, world.hover_point(), {candidate}, reward);
+  const TaskPlan kept = plan_to_view(world, world.planning(), viewpoint);
   EXPECT_DOUBLE_EQ(kept.wrap_margin, world.scenario.uav.wrap_margin);
   EXPECT_EQ(independent_breach(world.map, kept.contacts, world.scenario.uav.radius,
                                world.scenario.uav.tether_margin, world.clearance.anchor_skip(),

@@ -12,6 +12,7 @@
 #include "tava/core/random.hpp"
 #include "tava/map/ray_cast.hpp"
 #include "tava/scenario/scenario.hpp"
+#include "tether/segment_test_support.hpp"
 
 namespace tava {
 namespace {
@@ -70,12 +71,7 @@ TEST(WanderContact, MatchesLineOfSightOnRandomSegments) {
   for (int trial = 0; trial < 300; ++trial) {
     const Vec3 anchor(across(random), across(random), height(random));
     const Vec3 end(across(random), across(random), height(random));
-    const std::optional<Index3> anchor_voxel = map.geometry().voxel_containing(anchor);
-    const std::optional<Index3> end_voxel = map.geometry().voxel_containing(end);
-    if (!anchor_voxel || !end_voxel || map.occupied(*anchor_voxel) || map.occupied(*end_voxel) ||
-        !line_of_sight(map, anchor, end).clear) {
-      continue;
-    }
+    if (!test_support::free_segment(map, anchor, end)) continue;
     const std::optional<WanderContact> contact = wander_contact(map, anchor, end, config);
     if (contact) {
       ++found;

@@ -11,6 +11,7 @@
 #include "tava/map/ray_cast.hpp"
 #include "tava/scenario/scenario.hpp"
 #include "tava/tether/wander_contact.hpp"
+#include "tether/segment_test_support.hpp"
 
 namespace tava {
 namespace {
@@ -63,12 +64,7 @@ TEST(WrapMargin, MatchesWanderContactOnRandomSegments) {
                                          : Vec3(trial % 4 == 1 ? kShaftLow - 0.002 : 1.817,
                                                 kShaftLow - 0.002, height(random));
       const Vec3 end(across(random), across(random), height(random));
-      const std::optional<Index3> anchor_voxel = map.geometry().voxel_containing(anchor);
-      const std::optional<Index3> end_voxel = map.geometry().voxel_containing(end);
-      if (!anchor_voxel || !end_voxel || map.occupied(*anchor_voxel) || map.occupied(*end_voxel) ||
-          !line_of_sight(map, anchor, end).clear) {
-        continue;
-      }
+      if (!test_support::free_segment(map, anchor, end)) continue;
       for (const double reach : {margin, 0.5 * margin}) {
         WanderContactConfig wander;
         wander.radius = reach;
