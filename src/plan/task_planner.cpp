@@ -1,6 +1,7 @@
 #include "tava/plan/task_planner.hpp"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <chrono>
@@ -210,6 +211,8 @@ TaskPlan plan_task(const PlanningWorld& world, const RiskModel& model, const Vec
     const WrapMargin* rule = search.contacts.wrap_margin;
     if (rule == nullptr || !(rule->approach_margin() < rule->applied())) throw;
     const std::string first_reason = error.what();
+    spdlog::info("no plan keeps the wrap margin of {} m ({}); planning again with {} m",
+                 rule->applied(), first_reason, rule->approach_margin());
     approaching = rule->approaching();
     search.contacts.wrap_margin = &approaching;
     try {

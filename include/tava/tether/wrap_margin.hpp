@@ -5,12 +5,11 @@
 // centimetres is wrapped by the simulator's tether whenever the UAV lags or wanders that far,
 // and not otherwise; the follower cannot always tell the two apart from the tether's angles,
 // and the catenary read from the wrong anchor put the estimate 0.4–1.6 m off (indoor-mockup,
-// over the column tops; docs/architecture.md, "Planned tethers keep clear of the edges they
-// pass"). So a planned free segment either wraps an edge or keeps the UAV `margin` from
-// wrapping it. Every planned wrap is approached through states closer to the edge than one
-// search step, so on a grid finer than the margin no wrap could be planned: where no plan
-// keeps the margin, the task planner tries again with `approach_margin` (approaching(); by
-// default 0, the plan as without the rule) and says which margin the plan keeps.
+// over the column tops; docs/architecture.md, departure 19). So a planned free segment either wraps
+// an edge or keeps the UAV `margin` from wrapping it. Every planned wrap is approached through
+// states closer to the edge than one search step, so on a grid finer than the margin no wrap could
+// be planned: where no plan keeps the margin, the task planner tries again with `approach_margin`
+// (approaching(); by default 0, the plan as without the rule) and says which margin the plan keeps.
 #pragma once
 
 #include <optional>
