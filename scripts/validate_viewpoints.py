@@ -30,6 +30,8 @@ from validation_common import arguments as validation_arguments
 
 BEGIN = "<!-- viewpoint-validation:begin -->"
 END = "<!-- viewpoint-validation:end -->"
+# A flight whose estimate was this far off the truth at some tick is counted (not failed), m.
+LOCALIZED_OFF_M = 0.5
 # `tava viewpoints` lists its candidates best first, at most --limit: this lists them all.
 ALL_CANDIDATES = 10_000_000
 
@@ -108,7 +110,10 @@ def fly(tava, work, scenario, task, point, seed, hold):
                       reason=report["reason"], collisions=report["collisions"],
                       forbidden=report["contacts"]["forbidden"],
                       inside_tolerance_s=report["clearance"]["below_tolerance_s"],
-                      simulated_s=report["simulated_s"])
+                      simulated_s=report["simulated_s"],
+                      localization_max_m=max(
+                          (leg["localization_error_m"]["max"] for leg in report["legs"]
+                           if leg.get("localization_error_m")), default=0.0))
         out.unlink()
     else:
         lines = done.stderr.strip().splitlines()
@@ -145,12 +150,15 @@ def section(pairs, bands, population, flights, arguments, wall):
                        "refused (exit 4: the planner found no safe plan, and the UAV lands "
                        "again from its hover point above the reel); unsafe (exit 5) and failed runs (any other exit) "
                        "fail `make validate`. Inside the tolerance: the mean time per flown "
-                       "mission the true UAV spent closer to obstacles than `uav.radius`."),
+                       "mission the true UAV spent closer to obstacles than `uav.radius`. "
+                       f"Localized off: the flown missions whose estimate was more than "
+                       f"{LOCALIZED_OFF_M} m from the truth at some tick of a leg (reported, not "
+                       "failed), and the largest error of any."),
              "",
              "| scenario | task | band (m) | population | viewpoints | flights | clean | "
              "of which ended on a fault | refused | unsafe | failed | inside the tolerance "
-             "(s per flight) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             f"(s per flight) | localized off by > {LOCALIZED_OFF_M} m | largest error (m) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     by_pair = collections.defaultdict(list)
     for flight, _ in flights:
         by_pair[(flight["scenario"], flight["task"])].append(flight)
@@ -163,19 +171,23 @@ def section(pairs, bands, population, flights, arguments, wall):
         flown = [flight for flight in group if flight["verdict"] in ("clean", "unsafe")]
         inside = (sum(flight["inside_tolerance_s"] for flight in flown) / len(flown)
                   if flown else 0.0)
+        off = sum(1 for flight in flown if flight["localization_max_m"] > LOCALIZED_OFF_M)
+        largest = max((flight["localization_max_m"] for flight in flown), default=0.0)
         viewpoints = len({tuple(flight["viewpoint"]) for flight in group})
         band = bands[(scenario, task)]
         lines.append(f"| {scenario.stem} | {task} | {band[0]:.1f}–{band[1]:.1f} | "
                      f"{len(population[(scenario, task)])} | {viewpoints} | {len(group)} | "
                      f"{verdicts['clean']} | {faults} | {verdicts['refused']} | "
-                     f"{verdicts['unsafe']} | {verdicts['error']} | {inside:.1f} |")
+                     f"{verdicts['unsafe']} | {verdicts['error']} | {inside:.1f} | {off} | "
+                     f"{largest:.2f} |")
         totals.update(verdicts)
+        totals["off"] += off
         totals["flights"] += len(group)
         totals["viewpoints"] += viewpoints
         totals["faults"] += faults
     lines.append(f"| all | | | | {totals['viewpoints']} | {totals['flights']} | "
                  f"{totals['clean']} | {totals['faults']} | {totals['refused']} | "
-                 f"{totals['unsafe']} | {totals['error']} | |")
+                 f"{totals['unsafe']} | {totals['error']} | | {totals['off']} | |")
     lines += ["", paragraph(f"{len(flights)} flights in {wall / 60:.1f} min of wall clock, "
                             f"{arguments.jobs} at a time; one mission takes {per_mission:.1f} s "
                             "(load, fields, planning and the simulated flight).")]
