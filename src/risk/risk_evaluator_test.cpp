@@ -79,9 +79,9 @@ TEST(WorkedExample, Table3Point1) {
 //   0.16, 0.12, 0.13.
 // - From the per-element columns Eq 3.7 gives 0.7143 and 0.5752: the paper's printed 0.714 and
 //   0.575 exactly.
-// - From the rounded state-risk column it gives 0.7166 and 0.5769, the 0.717 and 0.577 of the
-//   digest's recomputation ([Xiao2020tava: the staircase demonstration] [I]) and of issue 5: the
-//   difference from the paper is the rounding of the printed column, not an error in the paper.
+// - From the rounded state-risk column it gives 0.7166 and 0.5769, the 0.717 and 0.577 one gets
+//   recomputing [Xiao2020tava: the staircase demonstration] by hand: the difference from the
+//   paper is the rounding of the printed column, not an error in the paper.
 TEST(WorkedExample, StaircaseStateRiskColumnIsTheProductNotTheSum) {
   for (const auto& rows : {red_path(), green_path()}) {
     for (const PrintedRow& row : rows) {

@@ -1,5 +1,5 @@
 // The viewpoint quality map: the study's ranked manifolds turned into a reward over the world
-// around a task (issue 3, "The quality map over the world").
+// around a task (docs/architecture.md, "The quality map").
 #pragma once
 
 #include <cstddef>
