@@ -116,7 +116,7 @@ TEST(WorkedExample, StaircasePathRisksFromTheElementColumns) {
 }
 
 TEST(WorkedExample, StaircasePathRisksFromThePrintedStateColumn) {
-  // Issue 5's 0.717 and 0.577 (the paper prints 0.714 and 0.575): Eq 3.7 over the state-risk
+  // 0.717 and 0.577 by hand (the paper prints 0.714 and 0.575): Eq 3.7 over the state-risk
   // column as printed, i.e. after rounding each state risk to two decimals.
   const PathRisk red = evaluate_risk_table(state_column(red_path()));
   const PathRisk green = evaluate_risk_table(state_column(green_path()));
