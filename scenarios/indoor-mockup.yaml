@@ -108,9 +108,10 @@ ugv:
   reel_offset: [-0.2, 0.0, 0.45]
 
 uav:
-  # Flight tolerance: the paper's hover stability and waypoint acceptance radius (0.4 m,
-  # [Xiao2018loc: reported results]); the airframe inside it is what collides in the simulator.
-  radius: 0.4
+  # Flight tolerance: the airframe (body_radius, what collides in the simulator) plus 0.3 m for
+  # the hover to stray, the Fotokite's hover stability being 0.2 to 0.4 m [Xiao2018loc: reported
+  # results] (docs/architecture.md, "Flight tolerance").
+  radius: 0.5
   body_radius: 0.2
   max_tether_length: 10.0
 

@@ -32,11 +32,10 @@ ugv:
   reel_offset: [0.0, 0.0, 1.15]
 
 uav:
-  # Flight tolerance: the paper's hover stability (0.4 m), as in indoor-mockup; the airframe
-  # inside it (0.2 m) is what collides in the simulator. With 0.3 m, views 0.33 m above the
-  # floor left 0.13 m beside the airframe for the hover wander, and 4 of 75 sampled flights to
-  # the floor marker touched the floor. Every shipped path passes `tava fly`'s check at 0.4 m.
-  radius: 0.4
+  # Flight tolerance: the airframe (body_radius, what collides in the simulator) plus 0.3 m for
+  # the hover to stray, the Fotokite's hover stability being 0.2 to 0.4 m [Xiao2018loc: reported
+  # results] (docs/architecture.md, "Flight tolerance").
+  radius: 0.5
   body_radius: 0.2
   max_tether_length: 10.0
 

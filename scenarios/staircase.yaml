@@ -90,7 +90,11 @@ ugv:
   reel_offset: [-0.2, 0.0, 0.45]
 
 uav:
-  radius: 0.3
+  # Flight tolerance: the airframe (body_radius, what collides in the simulator) plus 0.3 m for
+  # the hover to stray, the Fotokite's hover stability being 0.2 to 0.4 m [Xiao2018loc: reported
+  # results] (docs/architecture.md, "Flight tolerance").
+  radius: 0.5
+  body_radius: 0.2
   max_tether_length: 10.0
 
 tasks:

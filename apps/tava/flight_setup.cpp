@@ -1,12 +1,15 @@
 #include "flight_setup.hpp"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <optional>
 #include <string>
+
+#include "tava/sim/hover_disturbance.hpp"
 
 namespace tava::cli {
 
@@ -73,6 +76,16 @@ SimConfig sim_config_for(const Scenario& scenario, std::uint64_t seed, const Fli
   config.horizontal_tension = options.sim_tension;
   config.contact_slip = contact_slip;
   config.take_off_height = scenario.uav.hover_height;
+  const double excursion = wander_excursion_95(config.hover_wander);
+  const double room = scenario.uav.radius - scenario.uav.body_radius;
+  if (room < excursion) {
+    spdlog::warn(
+        "the flight tolerance (uav.radius {:.2f} m) leaves {:.2f} m beside the {:.2f} m airframe "
+        "(uav.body_radius) for the hover, which strays {:.2f} m 19 times in 20 (--hover-wander "
+        "{:g}): where the plan passes an obstacle at the tolerance, expect the airframe to touch "
+        "it",
+        scenario.uav.radius, room, scenario.uav.body_radius, excursion, config.hover_wander);
+  }
   return config;
 }
 

@@ -169,7 +169,7 @@ TEST_F(TetherContactsTest, BadPathFilesExitWithThreeAndTheirLine) {
       // Too close to the floor.
       {"0.8 1.65 1.0\n0.8 1.65 0.2\n",
        "path.txt:2: waypoint (0.800, 1.650, 0.200) is within "
-       "the UAV's radius (0.3 m) of 'floor'"},
+       "the UAV's radius (0.5 m) of 'floor'"},
       // Outside the map.
       {"0.8 1.65 1.0\n3.5 1.65 1.0\n", "path.txt:2: waypoint (3.500, 1.650, 1.000) lies outside"},
       // Both ends clear, the flight between them through the shaft.
@@ -195,8 +195,8 @@ TEST_F(TetherContactsTest, AContactOnAnObjectThatForbidsItExitsWithFour) {
   // indoor-mockup: only the two cardboard columns may be touched. Flying low behind the
   // exercise ball wraps the tether around it.
   const auto path = write("ball.txt",
-                          "# behind the exercise ball\n2.5 3.5 1.5\n1.2 5.0 1.0\n1.0 5.8 0.5\n"
-                          "1.9 6.0 0.5\n");
+                          "# behind the exercise ball\n2.5 3.5 1.5\n1.2 5.0 1.0\n1.0 5.8 0.6\n"
+                          "1.9 6.0 0.6\n");
   const std::string out = (work_ / "ball.json").string();
   const CommandResult result =
       tava("tether contacts --scenario " + kIndoor + " --path " + path.string() + " --out " + out);

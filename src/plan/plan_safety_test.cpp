@@ -438,22 +438,33 @@ INSTANTIATE_TEST_SUITE_P(ShippedScenarios, PlanSafety,
                            return name;
                          });
 
+// indoor-mockup at the flight tolerance an outside audit flew it with (0.4 m): its views lie
+// within the shipped 0.5 m of a wall.
+Scenario indoor_at_the_audits_tolerance() {
+  Scenario scenario = load_scenario(std::string(TAVA_SOURCE_DIR) + "/scenarios/indoor-mockup.yaml");
+  scenario.uav.radius = 0.4;
+  return scenario;
+}
+
 // The views an outside audit found planned on a contact that only the margin held.
 TEST(PlanSafety, TheAuditedIndoorViewpoints) {
-  const ScenarioWorld world("indoor-mockup");
+  const ScenarioWorld world(indoor_at_the_audits_tolerance());
   const GridGeometry& grid = world.map.geometry();
+  Tally total;
   for (const Vec3& viewpoint :
        {Vec3(5.76, 0.59, 1.24), Vec3(6.1609, 0.5455, 0.8495), Vec3(6.013513, 1.877910, 1.113911)}) {
-    check_plan_to(world, world.hover_point(), *grid.voxel_containing(viewpoint),
-                  "indoor-mockup to " + std::to_string(viewpoint.x()));
+    total.planned += check_plan_to(world, world.hover_point(), *grid.voxel_containing(viewpoint),
+                                   "indoor-mockup to " + std::to_string(viewpoint.x()))
+                         .planned;
   }
+  EXPECT_GE(total.planned, 1);
 }
 
 // The checker is not blind to the defect: planned as the planner once did, with the whole
 // contact rule on the grown map, the plan to the first audited view keeps a contact on the
 // white column that a taut tether on the real map releases.
 TEST(PlanSafety, TheCheckerFindsAContactThatOnlyTheMarginHolds) {
-  const ScenarioWorld world("indoor-mockup");
+  const ScenarioWorld world(indoor_at_the_audits_tolerance());
   const VoxelMap grown = with_tether_margin(world.map, world.scenario.uav.tether_margin,
                                             {world.scenario.ugv.reel_position()});
   PlanningWorld margin_rule = world.planning();

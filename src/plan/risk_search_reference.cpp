@@ -51,8 +51,8 @@ class Labels {
         return std::nullopt;
       }
       if (!keeps_clearance(nodes_[node].point, contact.point, true) ||
-          !clear_of_edge_ends(map_, {contact.point, contact.object},
-                              config_.contacts.edge_end_margin)) {
+          !clear_of_corners(map_, {nodes_[node].point, nodes_[node].object},
+                            {contact.point, contact.object}, config_.contacts.edge_end_margin)) {
         return std::nullopt;
       }
       const std::uint32_t wrapped = intern(contact.point, contact.object, node);

@@ -10,6 +10,12 @@
 
 namespace tava {
 
+double wander_excursion_95(double wander) {
+  // The 95th percentile of chi-squared with three degrees of freedom.
+  constexpr double kChiSquared3At95 = 7.814727903;
+  return std::sqrt(kChiSquared3At95) * wander;
+}
+
 namespace {
 
 using sim_detail::standard_normal;

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace tava {
 namespace {
@@ -98,6 +100,26 @@ TEST(HoverDisturbance, SameSeedSameOffsets) {
     differs = differs || a != other.step(0.005);
   }
   EXPECT_TRUE(differs);
+}
+
+// The formula against the process itself: the 95th percentile of the offset's length over a
+// long hover (many correlation times) at the default and a doubled wander.
+TEST(HoverDisturbance, WanderStaysWithinItsExcursionNineteenTimesInTwenty) {
+  for (const double wander : {0.1, 0.2}) {
+    HoverDisturbanceConfig config;
+    config.wander = wander;
+    HoverDisturbance disturbance(config, 7);
+    std::vector<double> lengths;
+    for (int tick = 0; tick < 400000; ++tick) {
+      const double length = disturbance.step(0.05).norm();
+      if (tick >= 1000) lengths.push_back(length);  // past the start at zero
+    }
+    std::sort(lengths.begin(), lengths.end());
+    const double measured = lengths[lengths.size() * 95 / 100];
+    EXPECT_NEAR(measured, wander_excursion_95(wander), 0.03 * wander_excursion_95(wander))
+        << wander;
+  }
+  EXPECT_NEAR(wander_excursion_95(0.1), 0.2795, 1e-4);
 }
 
 TEST(HoverDisturbance, RejectsBadConfig) {

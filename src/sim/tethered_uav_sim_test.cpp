@@ -62,10 +62,11 @@ SimConfig calm_config() {
   return config;
 }
 
+// The sphere of the UAV these tests fly, metres: the shaft's numbers below follow from it.
+constexpr double kUavRadius = 0.3;
+
 TetheredUavSim make_sim(const VoxelMap& map, const SimConfig& config, double max_length = 10.0) {
-  const World& world = iros_column();
-  return TetheredUavSim(map, world.reel(), world.scenario.uav.radius, max_length, RateLimits{},
-                        config);
+  return TetheredUavSim(map, iros_column().reel(), kUavRadius, max_length, RateLimits{}, config);
 }
 
 std::size_t count(const TetheredUavSim& sim, SimEvent::Kind kind) {
@@ -223,8 +224,7 @@ TEST(TetheredUavSim, TakeOffHoverLandAndMotorStop) {
   for (int tick = 0; tick < 40; ++tick) telemetry = sim.wait_for_telemetry();
   EXPECT_EQ(telemetry.state, FlightState::kMotorsStopped);
   const double floor_top = 0.0;
-  EXPECT_NEAR(sim.true_position().z(),
-              floor_top + iros_column().scenario.uav.radius + config.contact_offset, 1e-9);
+  EXPECT_NEAR(sim.true_position().z(), floor_top + kUavRadius + config.contact_offset, 1e-9);
   EXPECT_EQ(sim.true_position().head<2>(), stopped_at.head<2>());  // straight down
   sim.take_off();
   sim.land();

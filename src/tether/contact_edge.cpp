@@ -86,4 +86,30 @@ bool clear_of_edge_ends(const VoxelMap& map, const ContactPoint& contact, double
   return along >= margin && length - along >= margin;
 }
 
+bool wraps_round_corner(const VoxelMap& map, const ContactPoint& below,
+                        const ContactPoint& contact) {
+  if (below.object == kFreeSpace || below.object != contact.object) return false;
+  const std::optional<ContactEdge> lower = contact_edge_in(map, below);
+  const std::optional<ContactEdge> upper = contact_edge_in(map, contact);
+  if (!lower || !upper) return false;
+  // Edges along the same axis (the same edge, or one that goes on past the other's end) turn
+  // no corner: the tether slides straight on.
+  const Vec3 lower_axis = (lower->high - lower->low).normalized();
+  const Vec3 upper_axis = (upper->high - upper->low).normalized();
+  if (std::abs(lower_axis.dot(upper_axis)) > 0.5) return false;
+  const double near = 0.5 * map.geometry().resolution;
+  for (const Vec3& a : {lower->low, lower->high}) {
+    for (const Vec3& b : {upper->low, upper->high}) {
+      if ((a - b).norm() < near) return true;
+    }
+  }
+  return false;
+}
+
+bool clear_of_corners(const VoxelMap& map, const ContactPoint& below, const ContactPoint& contact,
+                      double margin) {
+  if (!(margin > 0.0)) return true;
+  return clear_of_edge_ends(map, contact, margin) && !wraps_round_corner(map, below, contact);
+}
+
 }  // namespace tava

@@ -81,5 +81,42 @@ TEST(ContactEdge, ClearOfTheEndsOnlyAlongAnEdgeAwayFromItsEnds) {
   EXPECT_TRUE(clear(Vec3(0.95, 1.002, 1.502), 0.0));
 }
 
+TEST(ContactEdge, ATetherTurnsACornerFromAnEdgeOntoOneThatMeetsIt) {
+  const BoxMap world;
+  const ContactPoint vertical{Vec3(0.498, 0.498, 0.73), world.box};  // ends at (0.5, 0.5, 1.5)
+  const auto corner = [&](const ContactPoint& below, const Vec3& point) {
+    return wraps_round_corner(world.map, below, {point, world.box});
+  };
+  // Both top edges that leave the vertical edge's upper end, wherever along them.
+  EXPECT_TRUE(corner(vertical, Vec3(0.75, 0.498, 1.502)));
+  EXPECT_TRUE(corner(vertical, Vec3(0.498, 0.93, 1.502)));
+  // Either order: the top edge below, the vertical edge above.
+  EXPECT_TRUE(corner({Vec3(0.75, 0.498, 1.502), world.box}, vertical.point));
+  // The far top edges and the other vertical edges meet it nowhere.
+  EXPECT_FALSE(corner(vertical, Vec3(0.77, 1.002, 1.502)));
+  EXPECT_FALSE(corner(vertical, Vec3(1.002, 0.93, 1.502)));
+  EXPECT_FALSE(corner(vertical, Vec3(1.002, 0.498, 0.73)));
+  // The same edge twice is no corner; nor is the reel below, another object, or no edge.
+  EXPECT_FALSE(corner(vertical, Vec3(0.498, 0.498, 1.1)));
+  EXPECT_FALSE(corner({Vec3(0.3, 0.3, 0.1), kFreeSpace}, Vec3(0.75, 0.498, 1.502)));
+  EXPECT_FALSE(wraps_round_corner(world.map, {vertical.point, static_cast<ObjectId>(world.box + 1)},
+                                  {Vec3(0.75, 0.498, 1.502), world.box}));
+  EXPECT_FALSE(corner({Vec3(0.498, 0.73, 0.73), world.box}, Vec3(0.75, 0.498, 1.502)));
+}
+
+TEST(ContactEdge, ClearOfCornersKeepsTheEndMarginAndRefusesCorners) {
+  const BoxMap world;
+  const ContactPoint vertical{Vec3(0.498, 0.498, 0.73), world.box};
+  const ContactPoint reel{Vec3(0.3, 0.3, 0.1), kFreeSpace};
+  const ContactPoint top_near{Vec3(0.75, 0.498, 1.502), world.box};  // meets the vertical edge
+  const ContactPoint top_far{Vec3(0.75, 1.002, 1.502), world.box};   // does not
+  EXPECT_TRUE(clear_of_corners(world.map, reel, top_near, 0.1));
+  EXPECT_FALSE(clear_of_corners(world.map, vertical, top_near, 0.1));
+  EXPECT_TRUE(clear_of_corners(world.map, vertical, top_far, 0.1));
+  EXPECT_FALSE(clear_of_corners(world.map, reel, {Vec3(0.95, 1.002, 1.502), world.box}, 0.1));
+  // Without a margin there is no rule.
+  EXPECT_TRUE(clear_of_corners(world.map, vertical, top_near, 0.0));
+}
+
 }  // namespace
 }  // namespace tava

@@ -157,6 +157,15 @@ class Planner {
             index, object_name(map_, contact.object), describe_point(contact.point),
             config_.edge_end_margin));
       }
+      if (config_.edge_end_margin > 0.0 &&
+          wraps_round_corner(map_, stack_.active(), {contact.point, contact.object})) {
+        throw InfeasibleError(fmt::format(
+            "waypoint {}: the tether would wrap '{}' at {} on an edge that meets the edge of its "
+            "contact at {} in a corner, where a taut tether slides to the corner "
+            "(uav.edge_end_margin)",
+            index, object_name(map_, contact.object), describe_point(contact.point),
+            describe_point(stack_.active().point)));
+      }
       stack_.push(contact.point, contact.object);
       plan_.events.push_back({ContactEvent::Kind::kPush, index, contact.point, contact.object,
                               stack_.contact_count()});

@@ -20,6 +20,12 @@ struct HoverDisturbanceConfig {
   double gust_duration = 1.0;     // seconds
 };
 
+// How far the wander strays from its mean 95 % of the time, metres: the 95th percentile of the
+// length of a Gaussian vector of per-axis deviation `wander`, sqrt(chi-squared_3(0.95)) = 2.795
+// times `wander` (0.28 m at the default). The flight tolerance leaves at least this beside the
+// airframe, or a plan that passes an obstacle at the tolerance lets the hover touch it.
+double wander_excursion_95(double wander);
+
 // The offset of the UAV from where its controller holds it. Starts at zero wander (the UAV on
 // its platform), so a flight does not begin with a jump.
 class HoverDisturbance {

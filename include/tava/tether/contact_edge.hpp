@@ -27,4 +27,18 @@ std::optional<ContactEdge> contact_edge_in(const VoxelMap& map, const ContactPoi
 // margin of 0 (no rule).
 bool clear_of_edge_ends(const VoxelMap& map, const ContactPoint& contact, double margin);
 
+// Whether `contact`, wrapped next above the anchor `below`, turns the tether round a corner: both
+// on the same object, on edges that meet at one of its vertices (an end of each within half a
+// voxel of an end of the other). Between two such contacts the tether lies along a face; pulled
+// taut it slides to the vertex, where it can leave by either edge, and neither the follower's
+// single-edge model nor the planner puts it there. The reel (or any `below` not on an edge) never
+// makes a corner.
+bool wraps_round_corner(const VoxelMap& map, const ContactPoint& below,
+                        const ContactPoint& contact);
+
+// What a planned contact keeps for a margin > 0: clear_of_edge_ends, and no corner with the
+// anchor below it (wraps_round_corner). Always true for a margin of 0 (no rule).
+bool clear_of_corners(const VoxelMap& map, const ContactPoint& below, const ContactPoint& contact,
+                      double margin);
+
 }  // namespace tava
