@@ -35,6 +35,7 @@ ContactPlannerConfig tether_rule_of(const PlanningWorld& world, const RiskSearch
   if (contacts.clearance == nullptr) contacts.clearance = world.tether_clearance;
   if (contacts.wrap_margin == nullptr) contacts.wrap_margin = world.wrap_margin;
   contacts.edge_end_margin = std::max(contacts.edge_end_margin, world.edge_end_margin);
+  contacts.level_edge_contacts = contacts.level_edge_contacts && world.level_edge_contacts;
   return contacts;
 }
 

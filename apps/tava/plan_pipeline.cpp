@@ -38,7 +38,8 @@ PlanningWorld PlanningSetup::world() const {
                        model_.exposure_for_step(distance_.geometry.resolution),
                        &tether_clearance_,
                        &wrap_margin_,
-                       scenario.uav.edge_end_margin};
+                       scenario.uav.edge_end_margin,
+                       scenario.uav.level_edge_contacts};
 }
 
 Vec3 PlanningSetup::default_start() const {

@@ -288,7 +288,7 @@ map:
     - {name: floor, ground: {height: 0.0}}
     - {name: column, box: {center: [6, 4, 1.5], size: [0.4, 0.4, 3.0]}, tether_contact: true}
 ugv: {position: [1, 4, 0], yaw_deg: 0, reel_offset: [-0.2, 0, 0.45]}
-uav: {radius: 0.3, max_tether_length: 12}
+uav: {radius: 0.5, body_radius: 0.2, max_tether_length: 12}
 tasks:
   - {name: open-valve, affordance: manipulability, point: [7, 4, 0.8], heading_deg: 0}
 )");

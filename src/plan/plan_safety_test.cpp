@@ -492,7 +492,10 @@ TEST(PlanSafety, TheCheckerFindsAContactThatOnlyTheMarginHolds) {
 TEST(PlanSafety, TheCheckerFindsATetherThatGrazesAnEdgeItDoesNotWrap) {
   const ScenarioWorld world("indoor-mockup");
   ASSERT_GT(world.scenario.uav.wrap_margin, 0.08);
-  PlanningWorld without_margin = world.planning();
+  // Level edges allowed: the margin's way there wraps the blue column's top.
+  PlanningWorld with_level_edges = world.planning();
+  with_level_edges.level_edge_contacts = true;
+  PlanningWorld without_margin = with_level_edges;
   without_margin.wrap_margin = nullptr;
   const Vec3 viewpoint(5.05, 3.35, 2.05);
   const TaskPlan plan = plan_to_view(world, without_margin, viewpoint);
@@ -501,7 +504,7 @@ TEST(PlanSafety, TheCheckerFindsATetherThatGrazesAnEdgeItDoesNotWrap) {
       world.clearance.anchor_skip(), world.scenario.uav.wrap_margin,
       world.wrap_margin.anchor_skip(), world.scenario.uav.max_tether_length);
   EXPECT_NE(breach.find("wrap margin"), std::string::npos) << breach;
-  const TaskPlan kept = plan_to_view(world, world.planning(), viewpoint);
+  const TaskPlan kept = plan_to_view(world, with_level_edges, viewpoint);
   EXPECT_DOUBLE_EQ(kept.wrap_margin, world.scenario.uav.wrap_margin);
   EXPECT_EQ(independent_breach(world.map, kept.contacts, world.scenario.uav.radius,
                                world.scenario.uav.tether_margin, world.clearance.anchor_skip(),

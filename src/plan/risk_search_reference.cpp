@@ -51,8 +51,9 @@ class Labels {
         return std::nullopt;
       }
       if (!keeps_clearance(nodes_[node].point, contact.point, true) ||
-          !clear_of_corners(map_, {nodes_[node].point, nodes_[node].object},
-                            {contact.point, contact.object}, config_.contacts.edge_end_margin)) {
+          !placeable(map_, {nodes_[node].point, nodes_[node].object},
+                     {contact.point, contact.object},
+                     {config_.contacts.edge_end_margin, config_.contacts.level_edge_contacts})) {
         return std::nullopt;
       }
       const std::uint32_t wrapped = intern(contact.point, contact.object, node);

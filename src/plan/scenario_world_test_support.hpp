@@ -53,7 +53,8 @@ struct ScenarioWorld {
             model.exposure_for_step(distance.geometry.resolution),
             &clearance,
             &wrap_margin,
-            scenario.uav.edge_end_margin};
+            scenario.uav.edge_end_margin,
+            scenario.uav.level_edge_contacts};
   }
   Vec3 hover_point() const {
     return scenario.ugv.reel_position() + Vec3(0, 0, scenario.uav.hover_height);

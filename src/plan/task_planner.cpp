@@ -171,10 +171,11 @@ std::vector<ViewpointChoice> search_and_rank(const PlanningWorld& world, const R
     throw InfeasibleError(fmt::format(
         "{} within the tether's {:.1f} m and its contact rules (at most {} contacts, only on "
         "objects that allow them, {} m clear of the others, the UAV {} m from wrapping an edge "
-        "the plan does not wrap, off corners and edge ends by {} m); the risk cap max_risk={} "
+        "the plan does not wrap, off corners and edge ends by {} m{}); the risk cap max_risk={} "
         "refused no step",
         none, world.max_tether_length, search.contacts.max_contacts, margin,
-        wrap != nullptr ? wrap->applied() : 0.0, search.contacts.edge_end_margin, search.max_risk));
+        wrap != nullptr ? wrap->applied() : 0.0, search.contacts.edge_end_margin,
+        search.contacts.level_edge_contacts ? "" : ", never on level edges", search.max_risk));
   }
   return choices;
 }
@@ -197,6 +198,8 @@ TaskPlan plan_task(const PlanningWorld& world, const RiskModel& model, const Vec
   if (search.contacts.wrap_margin == nullptr) search.contacts.wrap_margin = world.wrap_margin;
   search.contacts.edge_end_margin =
       std::max(search.contacts.edge_end_margin, world.edge_end_margin);
+  search.contacts.level_edge_contacts =
+      search.contacts.level_edge_contacts && world.level_edge_contacts;
   search.contacts.max_tether_length =
       std::min(search.contacts.max_tether_length, world.max_tether_length);
   const RiskStepCosts costs(model, world.distance, world.visibility, world.uav_radius);

@@ -119,8 +119,8 @@ std::optional<std::uint32_t> TetherLabels::wrap(std::uint32_t node, std::size_t 
           kFreeSpace) {
     return std::nullopt;
   }
-  if (!clear_of_corners(map_, {nodes_[node].point, nodes_[node].object},
-                        {contact.point, contact.object}, config_.contacts.edge_end_margin)) {
+  if (!placeable(map_, {nodes_[node].point, nodes_[node].object}, {contact.point, contact.object},
+                 {config_.contacts.edge_end_margin, config_.contacts.level_edge_contacts})) {
     return std::nullopt;
   }
   const std::uint32_t wrapped = intern(contact.point, contact.object, node);

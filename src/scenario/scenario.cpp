@@ -36,8 +36,9 @@ UgvSpec read_ugv(const YamlReader& ugv) {
 
 UavSpec read_uav(const YamlReader& uav) {
   uav.expect_keys({"radius", "body_radius", "tether_margin", "wrap_margin", "approach_wrap_margin",
-                   "edge_end_margin", "max_tether_length", "max_elevation_rate", "max_azimuth_rate",
-                   "max_yaw_rate", "max_gimbal_rate", "max_reel_rate", "hover_height"});
+                   "edge_end_margin", "level_edge_contacts", "max_tether_length",
+                   "max_elevation_rate", "max_azimuth_rate", "max_yaw_rate", "max_gimbal_rate",
+                   "max_reel_rate", "hover_height"});
   const auto positive = std::mem_fn(&YamlReader::positive_number);
   UavSpec spec;
   spec.radius =
@@ -65,6 +66,8 @@ UavSpec read_uav(const YamlReader& uav) {
   }
   spec.edge_end_margin = uav.optional_or("edge_end_margin", spec.edge_end_margin,
                                          std::mem_fn(&YamlReader::non_negative_number));
+  spec.level_edge_contacts = uav.optional_or("level_edge_contacts", spec.level_edge_contacts,
+                                             std::mem_fn(&YamlReader::boolean));
   spec.max_elevation_rate =
       uav.optional_or("max_elevation_rate", spec.max_elevation_rate, positive);
   spec.max_azimuth_rate = uav.optional_or("max_azimuth_rate", spec.max_azimuth_rate, positive);

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "tava/scenario/scenario.hpp"
+#include "tava/sim/hover_disturbance.hpp"
+#include "tava/sim/tethered_uav_sim.hpp"
 
 namespace tava {
 namespace {
@@ -33,6 +35,11 @@ bool segment_is_free(const VoxelMap& map, const Vec3& a, const Vec3& b) {
   return true;
 }
 
+TEST(ShippedScenarios, TheDefaultToleranceLeavesTheHoverRoomBesideTheDefaultAirframe) {
+  const UavSpec defaults;
+  EXPECT_GE(defaults.radius - defaults.body_radius, wander_excursion_95(SimConfig{}.hover_wander));
+}
+
 TEST(ShippedScenarios, EveryFileLoadsAndBuildsSanely) {
   std::vector<std::filesystem::path> files;
   for (const auto& entry :
@@ -54,6 +61,10 @@ TEST(ShippedScenarios, EveryFileLoadsAndBuildsSanely) {
     EXPECT_GT(occupied, 0.005);
     EXPECT_LT(occupied, 0.5);
     EXPECT_TRUE(is_free(map, scenario.ugv.reel_position()));
+    // The flight tolerance leaves the simulated hover's excursion beside the airframe (the
+    // warning `tava assist` and `tava fly` give otherwise).
+    EXPECT_GE(scenario.uav.radius - scenario.uav.body_radius,
+              wander_excursion_95(SimConfig{}.hover_wander));
     EXPECT_FALSE(scenario.tasks.empty());
     for (const TaskSpec& task : scenario.tasks) {
       EXPECT_TRUE(is_free(map, task.point)) << task.name;

@@ -106,10 +106,17 @@ bool wraps_round_corner(const VoxelMap& map, const ContactPoint& below,
   return false;
 }
 
-bool clear_of_corners(const VoxelMap& map, const ContactPoint& below, const ContactPoint& contact,
-                      double margin) {
-  if (!(margin > 0.0)) return true;
-  return clear_of_edge_ends(map, contact, margin) && !wraps_round_corner(map, below, contact);
+bool on_level_edge(const VoxelMap& map, const ContactPoint& contact) {
+  const std::optional<ContactEdge> edge = contact_edge_in(map, contact);
+  return edge && std::abs(edge->high.z() - edge->low.z()) < 1e-9;
+}
+
+bool placeable(const VoxelMap& map, const ContactPoint& below, const ContactPoint& contact,
+               const ContactPlacementRule& rule) {
+  if (!rule.level_edge_contacts && on_level_edge(map, contact)) return false;
+  if (!(rule.edge_end_margin > 0.0)) return true;
+  return clear_of_edge_ends(map, contact, rule.edge_end_margin) &&
+         !wraps_round_corner(map, below, contact);
 }
 
 }  // namespace tava

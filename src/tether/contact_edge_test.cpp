@@ -104,18 +104,30 @@ TEST(ContactEdge, ATetherTurnsACornerFromAnEdgeOntoOneThatMeetsIt) {
   EXPECT_FALSE(corner({Vec3(0.498, 0.73, 0.73), world.box}, Vec3(0.75, 0.498, 1.502)));
 }
 
-TEST(ContactEdge, ClearOfCornersKeepsTheEndMarginAndRefusesCorners) {
+TEST(ContactEdge, APlaceableContactKeepsTheEndMarginNoCornerAndLevelRule) {
   const BoxMap world;
   const ContactPoint vertical{Vec3(0.498, 0.498, 0.73), world.box};
   const ContactPoint reel{Vec3(0.3, 0.3, 0.1), kFreeSpace};
   const ContactPoint top_near{Vec3(0.75, 0.498, 1.502), world.box};  // meets the vertical edge
   const ContactPoint top_far{Vec3(0.75, 1.002, 1.502), world.box};   // does not
-  EXPECT_TRUE(clear_of_corners(world.map, reel, top_near, 0.1));
-  EXPECT_FALSE(clear_of_corners(world.map, vertical, top_near, 0.1));
-  EXPECT_TRUE(clear_of_corners(world.map, vertical, top_far, 0.1));
-  EXPECT_FALSE(clear_of_corners(world.map, reel, {Vec3(0.95, 1.002, 1.502), world.box}, 0.1));
-  // Without a margin there is no rule.
-  EXPECT_TRUE(clear_of_corners(world.map, vertical, top_near, 0.0));
+  const ContactPlacementRule margin{0.1, true};
+  EXPECT_TRUE(placeable(world.map, reel, top_near, margin));
+  EXPECT_FALSE(placeable(world.map, vertical, top_near, margin));
+  EXPECT_TRUE(placeable(world.map, vertical, top_far, margin));
+  EXPECT_FALSE(placeable(world.map, reel, {Vec3(0.95, 1.002, 1.502), world.box}, margin));
+  // Without a margin there is no end or corner rule.
+  EXPECT_TRUE(placeable(world.map, vertical, top_near, {0.0, true}));
+  // The level rule: the top edges are level, the vertical ones are not, with a margin or none.
+  EXPECT_TRUE(on_level_edge(world.map, top_far));
+  EXPECT_TRUE(on_level_edge(world.map, {Vec3(0.498, 0.93, 1.502), world.box}));
+  EXPECT_FALSE(on_level_edge(world.map, vertical));
+  EXPECT_FALSE(on_level_edge(world.map, {Vec3(0.498, 0.498, 1.502), world.box}));  // a corner
+  for (const double end_margin : {0.0, 0.1}) {
+    const ContactPlacementRule no_level{end_margin, false};
+    EXPECT_FALSE(placeable(world.map, vertical, top_far, no_level)) << end_margin;
+    EXPECT_FALSE(placeable(world.map, reel, top_near, no_level)) << end_margin;
+    EXPECT_TRUE(placeable(world.map, reel, vertical, no_level)) << end_margin;
+  }
 }
 
 }  // namespace

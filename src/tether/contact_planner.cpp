@@ -166,6 +166,12 @@ class Planner {
             index, object_name(map_, contact.object), describe_point(contact.point),
             describe_point(stack_.active().point)));
       }
+      if (!config_.level_edge_contacts && on_level_edge(map_, {contact.point, contact.object})) {
+        throw InfeasibleError(fmt::format(
+            "waypoint {}: the tether would wrap '{}' at {}, on a level edge, where it slides "
+            "along the edge with the UAV and off its end (uav.level_edge_contacts)",
+            index, object_name(map_, contact.object), describe_point(contact.point)));
+      }
       stack_.push(contact.point, contact.object);
       plan_.events.push_back({ContactEvent::Kind::kPush, index, contact.point, contact.object,
                               stack_.contact_count()});

@@ -37,6 +37,8 @@ struct PlanningWorld {
   const WrapMargin* wrap_margin = nullptr;
   // Planned contacts keep this far from corners and edge ends (uav.edge_end_margin), metres.
   double edge_end_margin = 0.0;
+  // Whether planned contacts may lie on level edges (uav.level_edge_contacts).
+  bool level_edge_contacts = true;
 };
 
 struct TaskPlannerConfig {

@@ -47,7 +47,7 @@ struct UgvSpec {
 };
 
 struct UavSpec {
-  double radius = 0.3;                // flight tolerance: obstacles are inflated by this, metres
+  double radius = 0.5;                // flight tolerance: obstacles are inflated by this, metres
   double body_radius = 0.2;           // the airframe's bounding sphere: what collides in the
                                       // simulator, metres; at most `radius` (a smaller radius
                                       // without a body_radius makes them equal)
@@ -61,6 +61,8 @@ struct UavSpec {
                                       // a fine grid), the planner's second try keeps this, m
   double edge_end_margin = 0.1;       // planned tether contacts lie on an edge this far from its
                                       // ends, not at corners, metres (tava/tether/contact_edge.hpp)
+  bool level_edge_contacts = false;   // planned tether contacts may lie on level edges (a box's
+                                      // top), where the follower misreads the tether
   double max_elevation_rate = 0.25;   // rad/s (Fotokite limit)
   double max_azimuth_rate = 0.2;      // rad/s
   double max_yaw_rate = 0.4;          // rad/s

@@ -36,9 +36,21 @@ bool clear_of_edge_ends(const VoxelMap& map, const ContactPoint& contact, double
 bool wraps_round_corner(const VoxelMap& map, const ContactPoint& below,
                         const ContactPoint& contact);
 
-// What a planned contact keeps for a margin > 0: clear_of_edge_ends, and no corner with the
-// anchor below it (wraps_round_corner). Always true for a margin of 0 (no rule).
-bool clear_of_corners(const VoxelMap& map, const ContactPoint& below, const ContactPoint& contact,
-                      double margin);
+// Whether the contact lies on a level edge (contact_edge_in, running along x or y): the top of a
+// box or a column. A tether draped over one slides along it with every sideways move of the UAV,
+// and off its end round the corner; the follower reads it as wrapped or not by a hair.
+bool on_level_edge(const VoxelMap& map, const ContactPoint& contact);
+
+// Where the planners may place a contact (ContactPlannerConfig's edge_end_margin and
+// level_edge_contacts).
+struct ContactPlacementRule {
+  double edge_end_margin = 0.0;     // > 0: clear_of_edge_ends, and no corner with the anchor below
+                                    // (wraps_round_corner); 0: no such rule
+  bool level_edge_contacts = true;  // false: never on a level edge (on_level_edge)
+};
+
+// Whether `contact`, wrapped next above `below`, keeps the rule.
+bool placeable(const VoxelMap& map, const ContactPoint& below, const ContactPoint& contact,
+               const ContactPlacementRule& rule);
 
 }  // namespace tava

@@ -39,6 +39,9 @@ struct ContactPlannerConfig {
   // Planned contacts lie on an edge at least this far from its ends, metres (a contact at a
   // corner, or nearer an end, makes the path infeasible: clear_of_edge_ends); 0: anywhere.
   double edge_end_margin = 0.0;
+  // Whether planned contacts may lie on level edges (on_level_edge: a box's top); false makes a
+  // path that wraps one infeasible.
+  bool level_edge_contacts = true;
 };
 
 struct ContactEvent {
