@@ -185,7 +185,7 @@ ugv:
 uav:
   # Flight tolerance: the airframe (body_radius, what collides in the simulator) plus 0.3 m for
   # the hover to stray, the Fotokite's hover stability being 0.2 to 0.4 m [Xiao2018loc: reported
-  # results] (docs/architecture.md, "Flight tolerance").
+  # results] (docs/architecture.md, departure 17).
   radius: 0.5
   body_radius: 0.2
   max_tether_length: 10.0

@@ -99,7 +99,7 @@ def main():
             lines.append(f"| | reason: {report['reason']} | | | | | | | | | | | |")
     lines += ["", paragraph("Closest: the nearest the true UAV's centre came to an obstacle over "
                             "the mission; a collision is the airframe (`body_radius`, 0.2 m) "
-                            "touching one, while the plan keeps the flight tolerance (0.4 m in "
+                            "touching one, while the plan keeps the flight tolerance (0.5 m in "
                             "these scenarios) clear. The two runs that come closest, with "
                             f"seeds {SEEDS.start} to {SEEDS.stop - 1}:"), "",
               "| run | seed | outcome | collisions | closest (m) | s inside the tolerance | "

@@ -491,7 +491,9 @@ TEST(PlanSafety, TheCheckerFindsAContactThatOnlyTheMarginHolds) {
 // that; with the margins the planner finds another way there, which keeps them.
 TEST(PlanSafety, TheCheckerFindsATetherThatGrazesAnEdgeItDoesNotWrap) {
   const ScenarioWorld world("indoor-mockup");
-  ASSERT_GT(world.scenario.uav.wrap_margin, 0.08);
+  // The second try's margin, the least a plan keeps.
+  const double least = world.scenario.uav.approach_wrap_margin;
+  ASSERT_GT(least, 0.08);
   // Level edges allowed: the margin's way there wraps the blue column's top.
   PlanningWorld with_level_edges = world.planning();
   with_level_edges.level_edge_contacts = true;
@@ -499,13 +501,13 @@ TEST(PlanSafety, TheCheckerFindsATetherThatGrazesAnEdgeItDoesNotWrap) {
   without_margin.wrap_margin = nullptr;
   const Vec3 viewpoint(5.05, 3.35, 2.05);
   const TaskPlan plan = plan_to_view(world, without_margin, viewpoint);
-  const std::string breach = independent_breach(
-      world.map, plan.contacts, world.scenario.uav.radius, world.scenario.uav.tether_margin,
-      world.clearance.anchor_skip(), world.scenario.uav.wrap_margin,
-      world.wrap_margin.anchor_skip(), world.scenario.uav.max_tether_length);
+  const std::string breach =
+      independent_breach(world.map, plan.contacts, world.scenario.uav.radius,
+                         world.scenario.uav.tether_margin, world.clearance.anchor_skip(), least,
+                         world.wrap_margin.anchor_skip(), world.scenario.uav.max_tether_length);
   EXPECT_NE(breach.find("wrap margin"), std::string::npos) << breach;
   const TaskPlan kept = plan_to_view(world, with_level_edges, viewpoint);
-  EXPECT_DOUBLE_EQ(kept.wrap_margin, world.scenario.uav.wrap_margin);
+  EXPECT_GE(kept.wrap_margin, least);
   EXPECT_EQ(independent_breach(world.map, kept.contacts, world.scenario.uav.radius,
                                world.scenario.uav.tether_margin, world.clearance.anchor_skip(),
                                kept.wrap_margin, world.wrap_margin.anchor_skip(),

@@ -422,10 +422,17 @@ TEST(ParseScenario, TheAirframeDefaultsWithinTheTolerance) {
   EXPECT_DOUBLE_EQ(given.uav.wrap_margin, 0.05);
   EXPECT_DOUBLE_EQ(given.uav.approach_wrap_margin, 0.02);
   EXPECT_DOUBLE_EQ(given.uav.edge_end_margin, 0.0);
-  // The default approach margin (0: plan as without the rule) fits under any wrap margin.
+  // The default approach margin shrinks under a smaller wrap margin.
   const Scenario tight =
       parse_scenario(with_line(19, "  radius: 0.4\n  wrap_margin: 0.01"), "scenarios/test.yaml");
-  EXPECT_DOUBLE_EQ(tight.uav.approach_wrap_margin, 0.0);
+  EXPECT_DOUBLE_EQ(tight.uav.approach_wrap_margin, 0.01);
+  // Contacts on level edges: refused unless the scenario allows them.
+  EXPECT_FALSE(scenario.uav.level_edge_contacts);
+  const Scenario level = parse_scenario(with_line(19, "  radius: 0.4\n  level_edge_contacts: true"),
+                                        "scenarios/test.yaml");
+  EXPECT_TRUE(level.uav.level_edge_contacts);
+  EXPECT_TRUE(rejects(with_line(19, "  radius: 0.4\n  level_edge_contacts: 2"), 20,
+                      {"key 'uav.level_edge_contacts'"}));
 }
 
 TEST(ParseScenarioErrors, AirframeAndTetherMargin) {

@@ -62,7 +62,7 @@ Vec3 place_contact(const VoxelMap& map, const Vec3& anchor,
     }
   }
   for (const Vec3& candidate : {contact, nearest.segment_point}) {
-    const Vec3 on_lattice = snapped_to_contact_lattice(candidate);
+    Vec3 on_lattice = snapped_to_contact_lattice(candidate);
     if (!map.occupied_at(on_lattice) && line_of_sight(map, anchor, on_lattice)) {
       return on_lattice;
     }

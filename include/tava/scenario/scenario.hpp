@@ -54,10 +54,10 @@ struct UavSpec {
   double max_tether_length = 10.0;    // metres of tether on the reel
   double tether_margin = 0.2;         // a planned tether passes objects that forbid contact by
                                       // at least this, metres (tava/map/tether_margin.hpp)
-  double wrap_margin = 0.1;           // a planned free tether wraps an edge or keeps the UAV
-                                      // this far from wrapping it, metres
-                                      // (tava/tether/wrap_margin.hpp)
-  double approach_wrap_margin = 0.0;  // where no plan keeps wrap_margin (a wrap approached on
+  double wrap_margin = 0.3;           // a planned free tether wraps an edge or keeps the UAV
+                                      // this far from wrapping it (the hover's excursion),
+                                      // metres (tava/tether/wrap_margin.hpp)
+  double approach_wrap_margin = 0.1;  // where no plan keeps wrap_margin (a wrap approached on
                                       // a fine grid), the planner's second try keeps this, m
   double edge_end_margin = 0.1;       // planned tether contacts lie on an edge this far from its
                                       // ends, not at corners, metres (tava/tether/contact_edge.hpp)
