@@ -9,7 +9,8 @@
 // an edge or keeps the UAV `margin` from wrapping it. Every planned wrap is approached through
 // states closer to the edge than one search step, so on a grid finer than the margin no wrap could
 // be planned: where no plan keeps the margin, the task planner tries again with `approach_margin`
-// (approaching(); by default 0, the plan as without the rule) and says which margin the plan keeps.
+// (approaching(); `uav.approach_wrap_margin`, 0.1 m by default, 0 the plan as without the rule) and
+// says which margin the plan keeps.
 #pragma once
 
 #include <optional>
