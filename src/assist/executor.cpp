@@ -144,8 +144,8 @@ ExecutionResult Executor::follow(const std::vector<PlannedWaypoint>& path, const
     if (status.finished) {
       if (std::isnan(finished_since)) finished_since = telemetry.time;
       if (telemetry.time - finished_since >= hold_seconds) {
-        result.end_time = telemetry.time;
-        return result;
+        // As every other end: the vehicle must not fly on while the next leg is planned.
+        return stop(result.outcome, std::move(result.reason));
       }
     }
     if (telemetry.time - result.start_time > config_.path_timeout) {

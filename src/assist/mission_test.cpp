@@ -198,6 +198,81 @@ TEST(MissionSafety, AnyCollisionOrForbiddenContactMakesTheMissionUnsafe) {
             "3 collisions (cabinet, desk), 2 tether contacts on objects that forbid them (ball)");
 }
 
+// Around the vehicle a mission flies: whether the last command it sent was zero rates.
+class CommandRecorder final : public TetheredVehicle {
+ public:
+  explicit CommandRecorder(TetheredVehicle& inner) : inner_(inner) {}
+  Telemetry wait_for_telemetry() override { return inner_.wait_for_telemetry(); }
+  void send(const VehicleCommand& command) override {
+    still_ = command.length_rate == 0.0 && command.elevation_rate == 0.0 &&
+             command.azimuth_rate == 0.0 && command.yaw_rate == 0.0 && command.gimbal_rate == 0.0;
+    ++sent_;
+    inner_.send(command);
+  }
+  void take_off() override { inner_.take_off(); }
+  void land() override { inner_.land(); }
+  void motor_stop() override { inner_.motor_stop(); }
+  const RateLimits& limits() const override { return inner_.limits(); }
+  double telemetry_period() const override { return inner_.telemetry_period(); }
+  // Nothing sent yet, or zero rates last.
+  bool still() const { return still_; }
+  std::size_t sent() const { return sent_; }
+
+ private:
+  TetheredVehicle& inner_;
+  bool still_ = true;
+  std::size_t sent_ = 0;
+};
+
+// Around a planner: counts the plans asked for while the vehicle's last command was not zero
+// (planning takes up to seconds, and a vehicle keeps flying on its last rates meanwhile).
+class StillWhilePlanning final : public MissionPlanner {
+ public:
+  StillWhilePlanning(MissionPlanner& inner, const CommandRecorder& vehicle)
+      : inner_(inner), vehicle_(vehicle) {}
+  MissionRoute plan_to(const std::string& task, const Vec3& from) override {
+    ++plans;
+    if (vehicle_.sent() > 0 && !vehicle_.still()) ++moving;
+    return inner_.plan_to(task, from);
+  }
+  int plans = 0;
+  int moving = 0;
+
+ private:
+  MissionPlanner& inner_;
+  const CommandRecorder& vehicle_;
+};
+
+// Every leg ends on zero rates: after a path flown to its end, after a task with no plan, and
+// after a fault, the vehicle holds while the next leg is planned.
+TEST(MissionExecutive, TheVehicleHoldsOnZeroRatesAcrossEveryLegBoundary) {
+  {
+    Flight flight;
+    CommandRecorder vehicle(flight.sim);
+    FixedRoutes routes({{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8)}},
+                        {"east", {Vec3(1.0, 1.0, 1.5), Vec3(1.0, -1.0, 1.5)}}});
+    StillWhilePlanning planner(routes, vehicle);
+    MissionExecutive mission(vehicle, planner, flight.config);
+    const MissionReport report = mission.run({"north", "nowhere", "east"});
+    EXPECT_EQ(report.tasks_served, (std::vector<std::string>{"north", "east"})) << report.reason;
+    EXPECT_EQ(planner.plans, 3);
+    EXPECT_EQ(planner.moving, 0);
+  }
+  {
+    Flight flight;
+    FaultInjectingVehicle lossy(flight.sim, {{20.0, 6.0}});
+    CommandRecorder vehicle(lossy);
+    FixedRoutes routes({{"far", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 3.0, 1.5), Vec3(-2.0, 3.0, 1.5)}},
+                        {"north", {Vec3(0.0, 1.0, 1.5)}}});
+    StillWhilePlanning planner(routes, vehicle);
+    MissionExecutive mission(vehicle, planner, flight.config);
+    const MissionReport report = mission.run({"far", "north"});
+    EXPECT_EQ(report.outcome, MissionOutcome::kReturnedOnFault) << report.reason;
+    EXPECT_EQ(planner.moving, 0);
+    EXPECT_TRUE(vehicle.still());  // landed on zero rates too
+  }
+}
+
 // A vehicle that never leaves the platform.
 class GroundedVehicle final : public TetheredVehicle {
  public:
