@@ -10,9 +10,11 @@ struct BoxMap {
   VoxelMap map{GridGeometry{Vec3::Zero(), 0.1, Index3(20, 20, 20)}};
   ObjectId box = map.add_object({"box", {1, 2, 3}, true});
   BoxMap() {
-    for (int i = 5; i < 10; ++i)
-      for (int j = 5; j < 10; ++j)
+    for (int i = 5; i < 10; ++i) {
+      for (int j = 5; j < 10; ++j) {
         for (int k = 0; k < 15; ++k) map.set(Index3(i, j, k), box);
+      }
+    }
   }
 };
 
