@@ -28,17 +28,6 @@ std::vector<Vec3> centres_of(const GridGeometry& geometry, const std::vector<Ind
   return centres;
 }
 
-// The formal planner's tether rule: its contact settings, within the reel's tether.
-ContactPlannerConfig tether_rule_of(const PlanningWorld& world, const RiskSearchConfig& search) {
-  ContactPlannerConfig contacts = search.contacts;
-  contacts.max_tether_length = std::min(contacts.max_tether_length, world.max_tether_length);
-  if (contacts.clearance == nullptr) contacts.clearance = world.tether_clearance;
-  if (contacts.wrap_margin == nullptr) contacts.wrap_margin = world.wrap_margin;
-  contacts.edge_end_margin = std::max(contacts.edge_end_margin, world.edge_end_margin);
-  contacts.level_edge_contacts = contacts.level_edge_contacts && world.level_edge_contacts;
-  return contacts;
-}
-
 BaselinePath baseline_to(const PlanningWorld& world, const RiskModel& model,
                          const ContactPlannerConfig& contacts, const Vec3& start,
                          const Index3& goal, const std::vector<double>& state_cost,
@@ -112,7 +101,7 @@ PlanBaselines plan_baselines(const PlanningSetup& setup, const TaskPlan& plan,
   if (plan.best.path.empty()) throw std::invalid_argument("plan_baselines: the plan has no path");
   const PlanningWorld world = setup.world();
   const RiskModel& model = setup.risk_model();
-  const ContactPlannerConfig contacts = tether_rule_of(world, search);
+  const ContactPlannerConfig contacts = contact_rules_within(world, search.contacts);
   const Vec3 start = plan.best.path.front().position;
   const Index3 goal = plan.best.path.back().voxel;
   PlanBaselines baselines;

@@ -182,6 +182,16 @@ std::vector<ViewpointChoice> search_and_rank(const PlanningWorld& world, const R
 
 }  // namespace
 
+ContactPlannerConfig contact_rules_within(const PlanningWorld& world,
+                                          ContactPlannerConfig contacts) {
+  if (contacts.clearance == nullptr) contacts.clearance = world.tether_clearance;
+  if (contacts.wrap_margin == nullptr) contacts.wrap_margin = world.wrap_margin;
+  contacts.edge_end_margin = std::max(contacts.edge_end_margin, world.edge_end_margin);
+  contacts.level_edge_contacts = contacts.level_edge_contacts && world.level_edge_contacts;
+  contacts.max_tether_length = std::min(contacts.max_tether_length, world.max_tether_length);
+  return contacts;
+}
+
 TaskPlan plan_task(const PlanningWorld& world, const RiskModel& model, const Vec3& start,
                    const std::vector<ViewpointCandidate>& candidates, const ScalarField& reward,
                    const TaskPlannerConfig& config) {
@@ -194,14 +204,7 @@ TaskPlan plan_task(const PlanningWorld& world, const RiskModel& model, const Vec
   }
   RiskSearchConfig search = config.search;
   search.max_risk = std::min(search.max_risk, model.max_risk());  // the tighter cap
-  if (search.contacts.clearance == nullptr) search.contacts.clearance = world.tether_clearance;
-  if (search.contacts.wrap_margin == nullptr) search.contacts.wrap_margin = world.wrap_margin;
-  search.contacts.edge_end_margin =
-      std::max(search.contacts.edge_end_margin, world.edge_end_margin);
-  search.contacts.level_edge_contacts =
-      search.contacts.level_edge_contacts && world.level_edge_contacts;
-  search.contacts.max_tether_length =
-      std::min(search.contacts.max_tether_length, world.max_tether_length);
+  search.contacts = contact_rules_within(world, search.contacts);
   const RiskStepCosts costs(model, world.distance, world.visibility, world.uav_radius);
   TaskPlan plan;
   std::vector<ViewpointChoice> choices;

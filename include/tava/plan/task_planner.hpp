@@ -63,6 +63,12 @@ struct TaskPlan {
   double selection_ms = 0.0;
 };
 
+// `contacts` with the world's tether rules applied on top: its clearance and wrap margin where
+// `contacts` has none, the larger edge-end margin, level edges only where both allow them, and
+// the reel's tether length at most. What plan_task and the baseline planners plan with.
+ContactPlannerConfig contact_rules_within(const PlanningWorld& world,
+                                          ContactPlannerConfig contacts);
+
 // Plans from `start` to the best reachable candidate, keeping the world's wrap margin or, where
 // no plan can, its approach margin (a second search). Throws InfeasibleError with the reason
 // when the start is not free, no candidate is reachable, or no plan passes validate_plan.
