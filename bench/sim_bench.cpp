@@ -59,7 +59,8 @@ void BM_SimHover60s(benchmark::State& state) {
     test_support::take_off(sim);
     const double end = sim.time() + kHoverSeconds;
     while (sim.time() < end) {
-      benchmark::DoNotOptimize(sim.wait_for_telemetry());
+      sim.advance();
+      benchmark::DoNotOptimize(sim.latest_telemetry());
     }
     simulated += sim.time();
   }
@@ -83,7 +84,8 @@ void BM_SimTransit(benchmark::State& state) {
     }
     sim.land();
     while (sim.state() == FlightState::kLanding) {
-      benchmark::DoNotOptimize(sim.wait_for_telemetry());
+      sim.advance();
+      benchmark::DoNotOptimize(sim.latest_telemetry());
     }
     simulated += sim.time();
     events += sim.events().size();

@@ -22,6 +22,7 @@
 #include "task_views.hpp"
 #include "tava/assist/flight_metrics.hpp"
 #include "tava/assist/mission.hpp"
+#include "tava/assist/stepped_flight.hpp"
 #include "tava/core/error.hpp"
 #include "tava/render/mission_figure.hpp"
 #include "tava/sim/fault_injection.hpp"
@@ -255,12 +256,12 @@ int run_assist(const AssistOptions& options) {
 
   std::vector<LegRecord> records;
   std::vector<std::vector<Vec3>> leg_paths;  // the polyline each leg's cross-track is against
-  MissionExecutive mission(vehicle, planner, config);
+  MissionExecutive mission(vehicle.limits(), vehicle.telemetry_period(), config, options.tasks);
   ClearanceRecord clearance(scenario.uav);
   FlightTrace trace(options.flight.trace);
   const auto fly_clock = std::chrono::steady_clock::now();
   const MissionReport report =
-      mission.run(options.tasks,
+      fly_mission(vehicle, planner, mission,
                   [&](std::size_t leg, const Telemetry& telemetry, const FollowerStatus& status) {
                     trace.add(telemetry, status, sim);
                     // Holds after a fault count; take-off and landing pass the platform by

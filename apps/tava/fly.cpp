@@ -17,6 +17,7 @@
 #include "plan_pipeline.hpp"
 #include "tava/assist/executor.hpp"
 #include "tava/assist/flight_metrics.hpp"
+#include "tava/assist/stepped_flight.hpp"
 #include "tava/core/angles.hpp"
 #include "tava/core/error.hpp"
 #include "tava/sim/tethered_uav_sim.hpp"
@@ -86,13 +87,14 @@ int run_fly(const FlyOptions& options) {
     };
   }
   configure_executor(options.flight, loaded.map, executor_config);
-  Executor executor(sim, executor_config);
+  Executor executor(sim.limits(), sim.telemetry_period(), executor_config);
 
   start = std::chrono::steady_clock::now();
   FlightRecord record;
   ClearanceRecord clearance(scenario.uav);
   FlightTrace trace(options.flight.trace);
-  const ExecutionResult take_off = executor.take_off();
+  executor.take_off();
+  const ExecutionResult take_off = fly_activity(sim, executor);
   ExecutionResult flight = take_off;
   if (take_off.outcome == ExecutionOutcome::kCompleted) {
     const auto observe = [&](const Telemetry& telemetry, const FollowerStatus& status) {
@@ -117,7 +119,8 @@ int run_fly(const FlyOptions& options) {
       record.max_follower_contacts = std::max(record.max_follower_contacts, status.contact_count);
       trace.add(telemetry, status, sim);
     };
-    flight = executor.follow(plan.waypoints, view_target, options.hold, observe);
+    executor.follow(plan.waypoints, view_target, options.hold);
+    flight = fly_activity(sim, executor, observe);
   }
   const double fly_ms = milliseconds_since(start);
 

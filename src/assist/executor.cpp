@@ -35,80 +35,174 @@ VehicleCommand to_vehicle_command(const FollowerCommand& command) {
 
 }  // namespace
 
-Executor::Executor(TetheredVehicle& vehicle, const ExecutorConfig& config)
-    : vehicle_(vehicle), config_(config), tension_(config.tension) {}
-
-Telemetry Executor::next_telemetry() {
-  Telemetry telemetry = vehicle_.wait_for_telemetry();
-  // Only in flight does the lean balance the tether; perched, the attitude says nothing.
-  if (telemetry.state == FlightState::kFlying) {
-    const double dt = has_telemetry_ ? telemetry.time - last_telemetry_time_ : 0.0;
-    tension_.update(telemetry.attitude, telemetry.elevation, telemetry.azimuth, dt);
-  }
-  last_telemetry_time_ = telemetry.time;
-  has_telemetry_ = true;
-  return telemetry;
-}
-
-ExecutionResult Executor::take_off(const ExecutionObserver& observer) {
-  return change_state([this] { vehicle_.take_off(); }, FlightState::kFlying, "take-off",
-                      "reach the hover point", config_.take_off_timeout, observer);
-}
-
-ExecutionResult Executor::change_state(const std::function<void()>& request, FlightState target,
-                                       const char* what, const char* goal, double timeout,
-                                       const ExecutionObserver& observer) {
-  ExecutionResult result;
-  Telemetry telemetry = next_telemetry();
-  result.start_time = telemetry.time;
-  request();
-  const FollowerStatus idle;
-  while (telemetry.state != target) {
-    if (telemetry.state == FlightState::kMotorsStopped ||
-        telemetry.time - result.start_time > timeout) {
-      result.outcome = ExecutionOutcome::kNotFlying;
-      result.reason = fmt::format("{} did not {} within {:.0f} s ({})", what, goal, timeout,
-                                  to_string(telemetry.state));
+void apply(const VehicleCommand& command, FlightRequest request, TetheredVehicle& vehicle) {
+  vehicle.send(command);
+  switch (request) {
+    case FlightRequest::kNone:
       break;
-    }
-    telemetry = next_telemetry();
-    if (observer) observer(telemetry, idle);
+    case FlightRequest::kTakeOff:
+      vehicle.take_off();
+      break;
+    case FlightRequest::kLand:
+      vehicle.land();
+      break;
+    case FlightRequest::kMotorStop:
+      vehicle.motor_stop();
+      break;
   }
-  result.end_time = telemetry.time;
-  return result;
 }
 
-ExecutionResult Executor::follow(const std::vector<PlannedWaypoint>& path, const Vec3& view_target,
-                                 double hold_seconds, const ExecutionObserver& observer) {
-  PathFollower follower(path, view_target, vehicle_.limits(), config_.follower);
-  ExecutionResult result;
-  Telemetry telemetry = next_telemetry();
-  result.start_time = telemetry.time;
-  double previous_time = telemetry.time - vehicle_.telemetry_period();
-  double finished_since = std::nan("");
-  double holding_since = std::nan("");
-  const auto stop = [&](ExecutionOutcome outcome, std::string reason) {
-    vehicle_.send(VehicleCommand{});  // zero rates: the vehicle holds where it is
-    result.outcome = outcome;
-    result.reason = std::move(reason);
-    result.end_time = telemetry.time;
-    return result;
-  };
-  while (true) {
-    if (telemetry.state != FlightState::kFlying) {
-      return stop(ExecutionOutcome::kNotFlying,
-                  fmt::format("the vehicle is {}, not flying", to_string(telemetry.state)));
+Executor::Executor(const RateLimits& limits, double control_period, const ExecutorConfig& config)
+    : limits_(limits), control_period_(control_period), config_(config), tension_(config.tension) {}
+
+void Executor::start(Activity activity) {
+  activity_ = activity;
+  started_ = false;
+  result_ = ExecutionResult{};
+  follower_.reset();
+}
+
+void Executor::take_off() { start(Activity::kTakeOff); }
+
+void Executor::land() { start(Activity::kLand); }
+
+void Executor::hold(double seconds) {
+  start(Activity::kHold);
+  hold_seconds_ = seconds;
+}
+
+void Executor::follow(const std::vector<PlannedWaypoint>& path, const Vec3& view_target,
+                      double hold_seconds) {
+  start(Activity::kFollow);
+  follower_.emplace(path, view_target, limits_, config_.follower);
+  path_size_ = path.size();
+  hold_seconds_ = hold_seconds;
+  previous_sample_time_.reset();
+  finished_ = false;
+  holding_ = false;
+  last_command_ = VehicleCommand{};
+  last_status_ = follower_->status();
+}
+
+Executor::Input Executor::read(double now, const std::optional<Telemetry>& telemetry) {
+  Input input;
+  if (!telemetry) {
+    input.stale_reason = "no telemetry yet";
+    return input;
+  }
+  const double age = now - telemetry->time;
+  if (!(age <= config_.telemetry_timeout)) {
+    input.stale_reason = fmt::format("no telemetry for {:.2f} s", age);
+    return input;
+  }
+  input.fresh = &*telemetry;
+  last_state_ = telemetry->state;
+  input.is_new = !last_sample_time_ || telemetry->time > *last_sample_time_;
+  if (input.is_new) {
+    // Only in flight does the lean balance the tether; perched, the attitude says nothing.
+    if (telemetry->state == FlightState::kFlying) {
+      const double dt = last_sample_time_ ? telemetry->time - *last_sample_time_ : 0.0;
+      tension_.update(telemetry->attitude, telemetry->elevation, telemetry->azimuth, dt);
     }
+    last_sample_time_ = telemetry->time;
+  }
+  return input;
+}
+
+ExecutorTick Executor::step(double now, const std::optional<Telemetry>& telemetry) {
+  const Input input = read(now, telemetry);
+  const bool first = !started_;
+  if (first) result_.start_time = now;
+  started_ = true;
+  switch (activity_) {
+    case Activity::kNone:
+      return ExecutorTick{};
+    case Activity::kTakeOff:
+    case Activity::kLand:
+      return step_state_change(now, input, first);
+    case Activity::kFollow:
+      return step_follow(now, input);
+    case Activity::kHold:
+      return step_hold(now, input);
+  }
+  return ExecutorTick{};
+}
+
+ExecutorTick Executor::end(ExecutionOutcome outcome, std::string reason, double now,
+                           ExecutorTick tick) {
+  tick.command = VehicleCommand{};  // every end holds: the vehicle must not fly on meanwhile
+  result_.outcome = outcome;
+  result_.reason = std::move(reason);
+  result_.end_time = now;
+  tick.result = std::move(result_);
+  activity_ = Activity::kNone;
+  follower_.reset();
+  return tick;
+}
+
+ExecutorTick Executor::step_state_change(double now, const Input& input, bool first) {
+  const bool taking_off = activity_ == Activity::kTakeOff;
+  const FlightState target = taking_off ? FlightState::kFlying : FlightState::kPerched;
+  ExecutorTick tick;
+  if (first) {
+    // The request goes out on the first tick; only a later sample can show its effect.
+    tick.request = taking_off ? FlightRequest::kTakeOff : FlightRequest::kLand;
+  } else if (input.fresh && input.fresh->time > result_.start_time &&
+             input.fresh->state == target) {
+    return end(ExecutionOutcome::kCompleted, {}, now, std::move(tick));
+  }
+  const double timeout = taking_off ? config_.take_off_timeout : config_.land_timeout;
+  if (last_state_ == FlightState::kMotorsStopped || now - result_.start_time > timeout) {
+    return end(
+        ExecutionOutcome::kNotFlying,
+        fmt::format("{} did not {} within {:.0f} s ({})", taking_off ? "take-off" : "landing",
+                    taking_off ? "reach the hover point" : "reach the platform", timeout,
+                    to_string(last_state_)),
+        now, std::move(tick));
+  }
+  return tick;
+}
+
+ExecutorTick Executor::step_hold(double now, const Input& input) {
+  if (now - result_.start_time >= hold_seconds_) {
+    return end(ExecutionOutcome::kCompleted, {}, now, ExecutorTick{});
+  }
+  if (input.fresh && input.fresh->state != FlightState::kFlying) {
+    return end(ExecutionOutcome::kNotFlying,
+               fmt::format("the vehicle is {}, not flying", to_string(input.fresh->state)), now,
+               ExecutorTick{});
+  }
+  return ExecutorTick{};
+}
+
+ExecutorTick Executor::step_follow(double now, const Input& input) {
+  ExecutorTick tick;
+  if (input.fresh && !input.is_new) {
+    // A tick between samples: the command of the last one still stands.
+    tick.command = last_command_;
+    tick.status = last_status_;
+    return tick;
+  }
+  FollowerCommand command;
+  std::string hold_reason;
+  if (input.fresh) {
+    const Telemetry& telemetry = *input.fresh;
+    if (telemetry.state != FlightState::kFlying) {
+      tick.status = last_status_;
+      return end(ExecutionOutcome::kNotFlying,
+                 fmt::format("the vehicle is {}, not flying", to_string(telemetry.state)), now,
+                 std::move(tick));
+    }
+    const double previous = previous_sample_time_.value_or(telemetry.time - control_period_);
     const TetherReading reading{telemetry.arc_length, telemetry.elevation, telemetry.azimuth,
                                 tension_.catenary_parameter()};
     const ViewAngles view{yaw_of(telemetry.attitude), telemetry.gimbal_pitch};
-    FollowerCommand command = follower.tick(reading, view, telemetry.time - previous_time);
-    previous_time = telemetry.time;
-    const FollowerStatus& status = follower.status();
-    result.waypoints_reached = status.finished ? path.size() : status.waypoint;
-    if (observer) observer(telemetry, status);
-
-    std::string hold_reason = status.holding ? status.hold_reason : std::string();
+    command = follower_->tick(reading, view, telemetry.time - previous);
+    previous_sample_time_ = telemetry.time;
+    tick.status = follower_->status();
+    const FollowerStatus& status = tick.status;
+    result_.waypoints_reached = status.finished ? path_size_ : status.waypoint;
+    hold_reason = status.holding ? status.hold_reason : std::string();
     if (!status.holding && config_.estimate_plausible &&
         !config_.estimate_plausible(status.estimate)) {
       hold_reason = fmt::format("the estimate ({:.2f}, {:.2f}, {:.2f}) is where the UAV cannot be",
@@ -117,68 +211,58 @@ ExecutionResult Executor::follow(const std::vector<PlannedWaypoint>& path, const
     }
     if (config_.fault) {
       if (std::string fault = config_.fault(telemetry, status); !fault.empty()) {
-        return stop(ExecutionOutcome::kAborted, std::move(fault));
+        return end(ExecutionOutcome::kAborted, std::move(fault), now, std::move(tick));
       }
     }
-    if (!hold_reason.empty()) {
-      if (std::isnan(holding_since)) {
-        holding_since = telemetry.time;
-        spdlog::warn("executor holds: {}", hold_reason);
-      }
-      result.holding_time += vehicle_.telemetry_period();
-      if (telemetry.time - holding_since > config_.bad_input_limit) {
-        return stop(ExecutionOutcome::kAborted, fmt::format("inputs bad for {:.1f} s: {}",
-                                                            config_.bad_input_limit, hold_reason));
-      }
-    } else {
-      holding_since = std::nan("");
-    }
-    try {
-      const VehicleCommand out = to_vehicle_command(command);
-      check_command(out, vehicle_.limits());
-      vehicle_.send(out);
-    } catch (const CommandError& error) {
-      return stop(ExecutionOutcome::kAborted, fmt::format("command rejected: {}", error.what()));
-    }
-
-    if (status.finished) {
-      if (std::isnan(finished_since)) finished_since = telemetry.time;
-      if (telemetry.time - finished_since >= hold_seconds) {
-        // As every other end: the vehicle must not fly on while the next leg is planned.
-        return stop(result.outcome, std::move(result.reason));
-      }
-    }
-    if (telemetry.time - result.start_time > config_.path_timeout) {
-      return stop(ExecutionOutcome::kTimedOut,
-                  fmt::format("path not finished within {:.0f} s (at waypoint {} of {})",
-                              config_.path_timeout, status.waypoint, path.size()));
-    }
-    telemetry = next_telemetry();
+  } else {
+    // Blind: hold where it is until samples come again, as on bad inputs.
+    hold_reason = input.stale_reason;
+    tick.status = last_status_;
+    tick.status.holding = true;
+    tick.status.hold_reason = hold_reason;
   }
-}
-
-ExecutionResult Executor::hold(double seconds, const ExecutionObserver& observer) {
-  ExecutionResult result;
-  Telemetry telemetry = next_telemetry();
-  result.start_time = telemetry.time;
-  const FollowerStatus idle;
-  while (telemetry.time - result.start_time < seconds) {
-    if (telemetry.state != FlightState::kFlying) {
-      result.outcome = ExecutionOutcome::kNotFlying;
-      result.reason = fmt::format("the vehicle is {}, not flying", to_string(telemetry.state));
-      break;
+  last_status_ = tick.status;
+  if (!hold_reason.empty()) {
+    if (!holding_) {
+      holding_ = true;
+      holding_since_ = now;
+      spdlog::warn("executor holds: {}", hold_reason);
     }
-    vehicle_.send(VehicleCommand{});
-    telemetry = next_telemetry();
-    if (observer) observer(telemetry, idle);
+    result_.holding_time += control_period_;
+    if (now - holding_since_ > config_.bad_input_limit) {
+      return end(ExecutionOutcome::kAborted,
+                 fmt::format("inputs bad for {:.1f} s: {}", config_.bad_input_limit, hold_reason),
+                 now, std::move(tick));
+    }
+  } else {
+    holding_ = false;
   }
-  result.end_time = telemetry.time;
-  return result;
-}
+  const VehicleCommand out = to_vehicle_command(command);
+  try {
+    check_command(out, limits_);
+  } catch (const CommandError& error) {
+    return end(ExecutionOutcome::kAborted, fmt::format("command rejected: {}", error.what()), now,
+               std::move(tick));
+  }
+  tick.command = out;
+  last_command_ = out;
 
-ExecutionResult Executor::land(const ExecutionObserver& observer) {
-  return change_state([this] { vehicle_.land(); }, FlightState::kPerched, "landing",
-                      "reach the platform", config_.land_timeout, observer);
+  if (tick.status.finished) {
+    if (!finished_) {
+      finished_ = true;
+      finished_since_ = now;
+    }
+    if (now - finished_since_ >= hold_seconds_) {
+      return end(ExecutionOutcome::kCompleted, {}, now, std::move(tick));
+    }
+  }
+  if (now - result_.start_time > config_.path_timeout) {
+    return end(ExecutionOutcome::kTimedOut,
+               fmt::format("path not finished within {:.0f} s (at waypoint {} of {})",
+                           config_.path_timeout, tick.status.waypoint, path_size_),
+               now, std::move(tick));
+  }
+  return tick;
 }
 
 }  // namespace tava

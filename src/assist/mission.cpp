@@ -74,224 +74,279 @@ std::size_t last_contact_free(const std::vector<PlannedWaypoint>& path) {
   return 0;
 }
 
-// One mission run: the state a run carries between legs.
-class MissionRun {
- public:
-  MissionRun(TetheredVehicle& vehicle, MissionPlanner& planner, const MissionConfig& config,
-             const MissionObserver& observer)
-      : planner_(planner),
-        config_(config),
-        observer_(observer),
-        executor_(vehicle, with_faults()) {}
-
-  MissionReport run(const std::vector<std::string>& tasks) {
-    log(0.0, "take-off");
-    const ExecutionResult take_off = executor_.take_off(observer_for(kNoLeg));
-    if (take_off.outcome != ExecutionOutcome::kCompleted) {
-      report_.outcome = MissionOutcome::kNotFlying;
-      report_.reason = take_off.reason;
-      log(take_off.end_time, "take-off failed: " + take_off.reason);
-      return std::move(report_);
-    }
-    now_ = take_off.end_time;
-    log(now_, "hovering above the platform");
-    Vec3 look_at = config_.hover_point + Vec3::UnitX();
-    bool all_served = true;
-    for (const std::string& task : tasks) {
-      if (!flown_.empty() && flown_.back().contact_count() > 0) {
-        // The planner plans from a straight tether: first relax the contacts along the way
-        // back to the last contact-free point of the flown path.
-        const std::size_t keep = last_contact_free(flown_);
-        if (!fly_back("retrace", keep, look_at)) return finish_on_fault();
-        flown_.resize(keep + 1);
-      }
-      const Vec3 from = flown_.empty() ? config_.hover_point : flown_.back().position;
-      MissionLegReport leg;
-      leg.kind = "transit";
-      leg.task = task;
-      try {
-        leg.route = planner_.plan_to(task, from);
-        leg.planned = true;
-      } catch (const InfeasibleError& error) {
-        leg.reason = error.what();
-        all_served = false;
-        log(now_, fmt::format("{}: no safe plan: {}", task, leg.reason));
-        report_.legs.push_back(std::move(leg));
-        continue;
-      }
-      log(now_, fmt::format("{}: planned {} waypoints to ({:.2f}, {:.2f}, {:.2f}), risk {:.3f}",
-                            task, leg.route.waypoints.size(), leg.route.viewpoint.x(),
-                            leg.route.viewpoint.y(), leg.route.viewpoint.z(), leg.route.risk));
-      look_at = leg.route.task_point;
-      outbound_ = true;
-      close_since_ = std::nan("");  // a new leg starts its collision-risk clock afresh
-      leg.execution = executor_.follow(leg.route.waypoints, look_at, config_.view_hold_seconds,
-                                       observer_for(report_.legs.size()));
-      outbound_ = false;
-      now_ = leg.execution.end_time;
-      const std::size_t reached = leg.execution.outcome == ExecutionOutcome::kCompleted
-                                      ? leg.route.waypoints.size()
-                                      : leg.execution.waypoints_reached;
-      append_flown(leg.route.waypoints, reached);
-      const bool completed = leg.execution.outcome == ExecutionOutcome::kCompleted;
-      leg.reason = leg.execution.reason;
-      report_.legs.push_back(leg);
-      if (!completed) {
-        fault_ = fmt::format("{}: {}", task, leg.execution.reason);
-        log(now_, "fault in transit to " + fault_);
-        return finish_on_fault();
-      }
-      report_.tasks_served.push_back(task);
-      log(now_, fmt::format("{}: held {:.0f} s with the camera on the task", task,
-                            config_.view_hold_seconds));
-    }
-    if (!fly_back("return", 0, look_at)) return finish_on_fault();
-    land();
-    if (report_.landed) {
-      report_.outcome = all_served ? MissionOutcome::kCompleted : MissionOutcome::kPartial;
-      if (!all_served) report_.reason = "a task could not be planned";
-    } else {
-      report_.outcome = MissionOutcome::kLandedInPlace;
-    }
-    return std::move(report_);
-  }
-
- private:
-  ExecutorConfig with_faults() {
-    ExecutorConfig config = config_.executor;
-    config.fault = [this](const Telemetry& telemetry, const FollowerStatus& status) {
-      return fault_of(telemetry, status);
-    };
-    return config;
-  }
-
-  // Faults are watched outbound only: the way back is the flown path, the known way out (the
-  // tether may start it at its limit, and only gets shorter); the executor still holds on bad
-  // or implausible inputs there.
-  std::string fault_of(const Telemetry& telemetry, const FollowerStatus& status) {
-    if (!outbound_) return {};
-    if (std::isfinite(telemetry.arc_length) &&
-        telemetry.arc_length > config_.max_tether_length - config_.tether_limit_margin) {
-      return fmt::format("the tether is at its limit ({:.2f} m of {:.2f} m)", telemetry.arc_length,
-                         config_.max_tether_length);
-    }
-    if (config_.clearance_at && !status.holding) {
-      const double clearance = config_.clearance_at(status.estimate);
-      if (clearance < config_.collision_risk_clearance) {
-        if (std::isnan(close_since_)) close_since_ = telemetry.time;
-        if (telemetry.time - close_since_ >= config_.collision_risk_seconds) {
-          return fmt::format(
-              "collision risk: the estimate ({:.2f}, {:.2f}, {:.2f}) has been "
-              "{:.2f} m from obstacles for {:.1f} s",
-              status.estimate.x(), status.estimate.y(), status.estimate.z(), clearance,
-              config_.collision_risk_seconds);
-        }
-      } else {
-        close_since_ = std::nan("");
-      }
-    }
-    return {};
-  }
-
-  ExecutionObserver observer_for(std::size_t leg) const {
-    if (!observer_) return {};
-    return [this, leg](const Telemetry& telemetry, const FollowerStatus& status) {
-      observer_(leg, telemetry, status);
-    };
-  }
-
-  void append_flown(const std::vector<PlannedWaypoint>& route, std::size_t reached) {
-    // The route starts where the flown path ends: that waypoint is on it already.
-    const std::size_t first = flown_.empty() ? 0 : 1;
-    for (std::size_t i = first; i < std::min(reached, route.size()); ++i) {
-      flown_.push_back(route[i]);
-    }
-  }
-
-  // Flies the flown path backwards down to waypoint `keep` (after a fault the UAV may be short
-  // of the last flown waypoint, so even a one-waypoint path back is flown). False on a fault
-  // (recorded).
-  bool fly_back(const std::string& kind, std::size_t keep, const Vec3& look_at) {
-    if (flown_.size() <= keep) return true;
-    MissionLegReport leg;
-    leg.kind = kind;
-    leg.planned = true;
-    leg.route.waypoints = reversed(flown_, keep);
-    leg.route.viewpoint = flown_[keep].position;
-    leg.route.task_point = look_at;
-    log(now_, fmt::format("{}: {} waypoints back to ({:.2f}, {:.2f}, {:.2f})", kind,
-                          leg.route.waypoints.size(), leg.route.viewpoint.x(),
-                          leg.route.viewpoint.y(), leg.route.viewpoint.z()));
-    leg.execution =
-        executor_.follow(leg.route.waypoints, look_at, 0.0, observer_for(report_.legs.size()));
-    now_ = leg.execution.end_time;
-    leg.reason = leg.execution.reason;
-    const bool completed = leg.execution.outcome == ExecutionOutcome::kCompleted;
-    if (!completed) {
-      // Whatever the first fault was, this one decides how the mission ends.
-      return_failed_ = true;
-      if (fault_.empty()) fault_ = fmt::format("{}: {}", kind, leg.execution.reason);
-      log(now_, fmt::format("fault on the {}: {}", kind, leg.execution.reason));
-    }
-    report_.legs.push_back(std::move(leg));
-    return completed;
-  }
-
-  void land() {
-    const ExecutionResult landing = executor_.land(observer_for(kNoLeg));
-    now_ = landing.end_time;
-    report_.landed = landing.outcome == ExecutionOutcome::kCompleted;
-    log(now_, report_.landed ? "landed on the platform" : "landing failed: " + landing.reason);
-    if (!report_.landed && report_.reason.empty()) report_.reason = landing.reason;
-  }
-
-  // After a fault: hold, then return along the flown path and land; if the return fails too,
-  // land from where it is (the vehicle reels in along its tether).
-  MissionReport finish_on_fault() {
-    report_.reason = fault_;
-    const ExecutionResult held = executor_.hold(config_.fault_hold_seconds, observer_for(kNoLeg));
-    now_ = held.end_time;
-    log(now_, fmt::format("held {:.0f} s after the fault", config_.fault_hold_seconds));
-    if (!return_failed_) {
-      const Vec3 look_at =
-          report_.legs.empty() ? config_.hover_point : report_.legs.back().route.task_point;
-      fly_back("return", 0, look_at);
-    }
-    land();
-    report_.outcome = return_failed_ || !report_.landed ? MissionOutcome::kLandedInPlace
-                                                        : MissionOutcome::kReturnedOnFault;
-    spdlog::warn("mission ended on a fault: {}", fault_);
-    return std::move(report_);
-  }
-
-  void log(double time, std::string what) {
-    spdlog::info("mission {:.1f} s: {}", time, what);
-    report_.log.push_back({time, std::move(what)});
-  }
-
-  MissionPlanner& planner_;
-  const MissionConfig& config_;
-  const MissionObserver& observer_;
-  Executor executor_;
-  MissionReport report_;
-  std::vector<PlannedWaypoint> flown_;  // hover point to where the UAV is, as planned
-  std::string fault_;
-  bool return_failed_ = false;
-  bool outbound_ = false;  // flying a transit leg (faults are watched)
-  double now_ = 0.0;
-  double close_since_ = std::nan("");
-};
+// The kind of a leg flown back along the flown path.
+const char* fly_back_kind(bool retrace) { return retrace ? "retrace" : "return"; }
 
 }  // namespace
 
-MissionExecutive::MissionExecutive(TetheredVehicle& vehicle, MissionPlanner& planner,
-                                   const MissionConfig& config)
-    : vehicle_(vehicle), planner_(planner), config_(config) {}
+PlanAnswer answer(MissionPlanner& planner, const PlanRequest& request) {
+  PlanAnswer out;
+  out.id = request.id;
+  try {
+    out.route = planner.plan_to(request.task, request.from);
+  } catch (const InfeasibleError& error) {
+    out.reason = error.what();
+  }
+  return out;
+}
 
-MissionReport MissionExecutive::run(const std::vector<std::string>& tasks,
-                                    const MissionObserver& observer) {
-  MissionRun run(vehicle_, planner_, config_, observer);
-  return run.run(tasks);
+MissionExecutive::MissionExecutive(const RateLimits& limits, double control_period,
+                                   const MissionConfig& config, std::vector<std::string> tasks)
+    : config_(config), tasks_(std::move(tasks)), executor_(limits, control_period, [this] {
+        ExecutorConfig executor = config_.executor;
+        executor.fault = [this](const Telemetry& telemetry, const FollowerStatus& status) {
+          return fault_of(telemetry, status);
+        };
+        return executor;
+      }()) {}
+
+MissionTick MissionExecutive::step(double now, const std::optional<Telemetry>& telemetry) {
+  now_ = now;
+  if (phase_ == Phase::kStart) {
+    log(now, "take-off");
+    phase_ = Phase::kTakingOff;
+    executor_.take_off();
+  }
+  if (phase_ == Phase::kPlanning && plan_request_ &&
+      now - plan_request_->requested_at > config_.plan_deadline) {
+    plan_request_.reset();
+    skip_task(fmt::format("no plan within the {:.1f} s deadline", config_.plan_deadline));
+  }
+  const ExecutorTick executed = executor_.step(now, telemetry);
+  MissionTick tick;
+  tick.command = executed.command;
+  tick.request = executed.request;
+  tick.status = executed.status;
+  tick.leg = leg_ ? report_.legs.size() : kNoLeg;
+  if (executed.result) on_done(*executed.result);
+  return tick;
+}
+
+void MissionExecutive::plan_done(PlanAnswer answer) {
+  if (!plan_request_ || answer.id != plan_request_->id) return;
+  plan_request_.reset();
+  if (!answer.route) {
+    skip_task(std::move(answer.reason));
+    return;
+  }
+  start_transit(std::move(*answer.route));
+}
+
+void MissionExecutive::on_done(const ExecutionResult& result) {
+  const bool completed = result.outcome == ExecutionOutcome::kCompleted;
+  switch (phase_) {
+    case Phase::kTakingOff:
+      if (!completed) {
+        report_.outcome = MissionOutcome::kNotFlying;
+        report_.reason = result.reason;
+        log(now_, "take-off failed: " + result.reason);
+        phase_ = Phase::kDone;
+        return;
+      }
+      log(now_, "hovering above the platform");
+      look_at_ = config_.hover_point + Vec3::UnitX();
+      next_task();
+      return;
+    case Phase::kTransit: {
+      const std::vector<PlannedWaypoint>& route = leg_->route.waypoints;
+      append_flown(route, completed ? route.size() : result.waypoints_reached);
+      finish_leg(result);
+      if (!completed) {
+        fault_ = fmt::format("{}: {}", task_, result.reason);
+        log(now_, "fault in transit to " + fault_);
+        start_fault_hold();
+        return;
+      }
+      report_.tasks_served.push_back(task_);
+      log(now_, fmt::format("{}: held {:.0f} s with the camera on the task", task_,
+                            config_.view_hold_seconds));
+      next_task();
+      return;
+    }
+    case Phase::kRetrace:
+    case Phase::kReturn: {
+      const bool retrace = phase_ == Phase::kRetrace;
+      finish_leg(result);
+      if (!completed) {
+        // Whatever the first fault was, this one decides how the mission ends.
+        return_failed_ = true;
+        if (fault_.empty()) fault_ = fmt::format("{}: {}", fly_back_kind(retrace), result.reason);
+        log(now_, fmt::format("fault on the {}: {}", fly_back_kind(retrace), result.reason));
+        if (on_fault_) {
+          start_landing();
+        } else {
+          start_fault_hold();
+        }
+        return;
+      }
+      if (!retrace) {
+        start_landing();
+        return;
+      }
+      flown_.resize(keep_ + 1);
+      request_plan();
+      return;
+    }
+    case Phase::kFaultHold:
+      log(now_, fmt::format("held {:.0f} s after the fault", config_.fault_hold_seconds));
+      if (return_failed_ || !start_fly_back(Phase::kReturn, 0)) start_landing();
+      return;
+    case Phase::kLanding:
+      finish(result);
+      return;
+    case Phase::kStart:
+    case Phase::kPlanning:
+    case Phase::kDone:
+      return;
+  }
+}
+
+void MissionExecutive::next_task() {
+  if (next_task_ == tasks_.size()) {
+    if (!start_fly_back(Phase::kReturn, 0)) start_landing();
+    return;
+  }
+  task_ = tasks_[next_task_++];
+  // The planner plans from a straight tether: first relax the contacts along the way back to
+  // the last contact-free point of the flown path.
+  if (!flown_.empty() && flown_.back().contact_count() > 0 &&
+      start_fly_back(Phase::kRetrace, last_contact_free(flown_))) {
+    return;
+  }
+  request_plan();
+}
+
+void MissionExecutive::request_plan() {
+  phase_ = Phase::kPlanning;
+  const Vec3 from = flown_.empty() ? config_.hover_point : flown_.back().position;
+  plan_request_ = PlanRequest{++plan_ids_, task_, from, now_};
+}
+
+void MissionExecutive::skip_task(std::string reason) {
+  MissionLegReport leg;
+  leg.kind = "transit";
+  leg.task = task_;
+  leg.reason = std::move(reason);
+  all_served_ = false;
+  log(now_, fmt::format("{}: no safe plan: {}", task_, leg.reason));
+  report_.legs.push_back(std::move(leg));
+  next_task();
+}
+
+void MissionExecutive::start_transit(MissionRoute route) {
+  log(now_, fmt::format("{}: planned {} waypoints to ({:.2f}, {:.2f}, {:.2f}), risk {:.3f}", task_,
+                        route.waypoints.size(), route.viewpoint.x(), route.viewpoint.y(),
+                        route.viewpoint.z(), route.risk));
+  look_at_ = route.task_point;
+  close_ = false;  // a new leg starts its collision-risk clock afresh
+  phase_ = Phase::kTransit;
+  leg_.emplace();
+  leg_->kind = "transit";
+  leg_->task = task_;
+  leg_->planned = true;
+  leg_->route = std::move(route);
+  executor_.follow(leg_->route.waypoints, look_at_, config_.view_hold_seconds);
+}
+
+bool MissionExecutive::start_fly_back(Phase kind, std::size_t keep) {
+  // After a fault the UAV may be short of the last flown waypoint, so even a one-waypoint path
+  // back is flown.
+  if (flown_.size() <= keep) return false;
+  const bool retrace = kind == Phase::kRetrace;
+  leg_.emplace();
+  leg_->kind = fly_back_kind(retrace);
+  leg_->planned = true;
+  leg_->route.waypoints = reversed(flown_, keep);
+  leg_->route.viewpoint = flown_[keep].position;
+  leg_->route.task_point = look_at_;
+  log(now_, fmt::format("{}: {} waypoints back to ({:.2f}, {:.2f}, {:.2f})", leg_->kind,
+                        leg_->route.waypoints.size(), leg_->route.viewpoint.x(),
+                        leg_->route.viewpoint.y(), leg_->route.viewpoint.z()));
+  keep_ = keep;
+  phase_ = kind;
+  executor_.follow(leg_->route.waypoints, look_at_, 0.0);
+  return true;
+}
+
+void MissionExecutive::append_flown(const std::vector<PlannedWaypoint>& route,
+                                    std::size_t reached) {
+  // The route starts where the flown path ends: that waypoint is on it already.
+  const std::size_t first = flown_.empty() ? 0 : 1;
+  for (std::size_t i = first; i < std::min(reached, route.size()); ++i) {
+    flown_.push_back(route[i]);
+  }
+}
+
+void MissionExecutive::finish_leg(const ExecutionResult& result) {
+  leg_->execution = result;
+  leg_->reason = result.reason;
+  report_.legs.push_back(std::move(*leg_));
+  leg_.reset();
+}
+
+void MissionExecutive::start_fault_hold() {
+  on_fault_ = true;
+  report_.reason = fault_;
+  phase_ = Phase::kFaultHold;
+  executor_.hold(config_.fault_hold_seconds);
+}
+
+void MissionExecutive::start_landing() {
+  phase_ = Phase::kLanding;
+  executor_.land();
+}
+
+void MissionExecutive::finish(const ExecutionResult& landing) {
+  phase_ = Phase::kDone;
+  report_.landed = landing.outcome == ExecutionOutcome::kCompleted;
+  log(now_, report_.landed ? "landed on the platform" : "landing failed: " + landing.reason);
+  if (!report_.landed && report_.reason.empty()) report_.reason = landing.reason;
+  if (on_fault_) {
+    report_.outcome = return_failed_ || !report_.landed ? MissionOutcome::kLandedInPlace
+                                                        : MissionOutcome::kReturnedOnFault;
+    spdlog::warn("mission ended on a fault: {}", fault_);
+  } else if (!report_.landed) {
+    report_.outcome = MissionOutcome::kLandedInPlace;
+  } else {
+    report_.outcome = all_served_ ? MissionOutcome::kCompleted : MissionOutcome::kPartial;
+    if (!all_served_) report_.reason = "a task could not be planned";
+  }
+}
+
+// Faults are watched outbound only: the way back is the flown path, the known way out (the
+// tether may start it at its limit, and only gets shorter); the executor still holds on bad or
+// implausible inputs there.
+std::string MissionExecutive::fault_of(const Telemetry& telemetry, const FollowerStatus& status) {
+  if (phase_ != Phase::kTransit) return {};
+  if (std::isfinite(telemetry.arc_length) &&
+      telemetry.arc_length > config_.max_tether_length - config_.tether_limit_margin) {
+    return fmt::format("the tether is at its limit ({:.2f} m of {:.2f} m)", telemetry.arc_length,
+                       config_.max_tether_length);
+  }
+  if (config_.clearance_at && !status.holding) {
+    const double clearance = config_.clearance_at(status.estimate);
+    if (clearance < config_.collision_risk_clearance) {
+      if (!close_) {
+        close_ = true;
+        close_since_ = telemetry.time;
+      }
+      if (telemetry.time - close_since_ >= config_.collision_risk_seconds) {
+        return fmt::format(
+            "collision risk: the estimate ({:.2f}, {:.2f}, {:.2f}) has been "
+            "{:.2f} m from obstacles for {:.1f} s",
+            status.estimate.x(), status.estimate.y(), status.estimate.z(), clearance,
+            config_.collision_risk_seconds);
+      }
+    } else {
+      close_ = false;
+    }
+  }
+  return {};
+}
+
+void MissionExecutive::log(double time, std::string what) {
+  spdlog::info("mission {:.1f} s: {}", time, what);
+  report_.log.push_back({time, std::move(what)});
 }
 
 }  // namespace tava

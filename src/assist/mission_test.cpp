@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tava/assist/stepped_flight.hpp"
 #include "tava/core/error.hpp"
 #include "tava/map/primitives.hpp"
 #include "tava/sim/fault_injection.hpp"
@@ -71,6 +72,13 @@ struct Flight {
   }
 };
 
+// Flies `tasks` in simulated time.
+MissionReport fly(SteppedVehicle& vehicle, MissionPlanner& planner, const MissionConfig& config,
+                  const std::vector<std::string>& tasks, const MissionObserver& observer = {}) {
+  MissionExecutive mission(vehicle.limits(), vehicle.telemetry_period(), config, tasks);
+  return fly_mission(vehicle, planner, mission, observer);
+}
+
 std::size_t legs_of_kind(const MissionReport& report, const std::string& kind) {
   std::size_t count = 0;
   for (const MissionLegReport& leg : report.legs) count += leg.kind == kind ? 1U : 0U;
@@ -81,10 +89,10 @@ TEST(MissionExecutive, ServesTwoTasksThenReturnsAndLands) {
   Flight flight;
   FixedRoutes planner({{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8)}},
                        {"east", {Vec3(1.0, 1.0, 1.5), Vec3(1.0, -1.0, 1.5)}}});
-  MissionExecutive mission(flight.sim, planner, flight.config);
   std::size_t ticks = 0;
-  const MissionReport report = mission.run(
-      {"north", "east"}, [&](std::size_t, const Telemetry&, const FollowerStatus&) { ++ticks; });
+  const MissionReport report =
+      fly(flight.sim, planner, flight.config, {"north", "east"},
+          [&](std::size_t, const Telemetry&, const FollowerStatus&) { ++ticks; });
   EXPECT_EQ(report.outcome, MissionOutcome::kCompleted) << report.reason;
   EXPECT_EQ(report.tasks_served, (std::vector<std::string>{"north", "east"}));
   EXPECT_TRUE(report.landed);
@@ -108,8 +116,7 @@ TEST(MissionExecutive, RelaxesContactsBeforeReplanningAndOnTheWayBack) {
   // the last contact-free point, so the planner always plans from a straight tether.
   FixedRoutes planner({{"behind", {Vec3(1.0, 0.3, 1.4), Vec3(2.6, 0.5, 1.4), Vec3(3.2, 2.0, 1.4)}},
                        {"near", {Vec3(0.5, -1.0, 1.4)}}});
-  MissionExecutive mission(flight.sim, planner, flight.config);
-  const MissionReport report = mission.run({"behind", "near"});
+  const MissionReport report = fly(flight.sim, planner, flight.config, {"behind", "near"});
   ASSERT_EQ(report.outcome, MissionOutcome::kCompleted) << report.reason;
   ASSERT_GE(report.legs.size(), 2U);
   EXPECT_GT(report.legs[0].route.waypoints.back().contact_count(), 0U);
@@ -125,8 +132,7 @@ TEST(MissionExecutive, RelaxesContactsBeforeReplanningAndOnTheWayBack) {
 TEST(MissionExecutive, ATaskWithoutAPlanIsSkippedAndReported) {
   Flight flight;
   FixedRoutes planner({{"north", {Vec3(0.0, 1.5, 1.5)}}});
-  MissionExecutive mission(flight.sim, planner, flight.config);
-  const MissionReport report = mission.run({"nowhere", "north"});
+  const MissionReport report = fly(flight.sim, planner, flight.config, {"nowhere", "north"});
   EXPECT_EQ(report.outcome, MissionOutcome::kPartial);
   EXPECT_EQ(report.tasks_served, std::vector<std::string>{"north"});
   ASSERT_FALSE(report.legs.empty());
@@ -140,8 +146,7 @@ TEST(MissionExecutive, LostTelemetryMakesItHoldThenReturnAndLand) {
   // The link drops for 6 s during the transit; the executor holds, gives up after its 3 s.
   FaultInjectingVehicle vehicle(flight.sim, {{20.0, 6.0}});
   FixedRoutes planner({{"far", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 3.0, 1.5), Vec3(-2.0, 3.0, 1.5)}}});
-  MissionExecutive mission(vehicle, planner, flight.config);
-  const MissionReport report = mission.run({"far"});
+  const MissionReport report = fly(vehicle, planner, flight.config, {"far"});
   EXPECT_EQ(report.outcome, MissionOutcome::kReturnedOnFault) << report.reason;
   EXPECT_NE(report.reason.find("inputs bad"), std::string::npos) << report.reason;
   EXPECT_TRUE(report.tasks_served.empty());
@@ -153,8 +158,7 @@ TEST(MissionExecutive, LostTelemetryMakesItHoldThenReturnAndLand) {
 TEST(MissionExecutive, TheTetherLimitIsAFault) {
   Flight flight(3.0);
   FixedRoutes planner({{"too-far", {Vec3(0.0, 1.5, 1.5), Vec3(0.0, 3.5, 1.5)}}});
-  MissionExecutive mission(flight.sim, planner, flight.config);
-  const MissionReport report = mission.run({"too-far"});
+  const MissionReport report = fly(flight.sim, planner, flight.config, {"too-far"});
   EXPECT_EQ(report.outcome, MissionOutcome::kReturnedOnFault) << report.reason;
   EXPECT_NE(report.reason.find("tether is at its limit"), std::string::npos) << report.reason;
   EXPECT_TRUE(report.landed);
@@ -165,8 +169,7 @@ TEST(MissionExecutive, CollisionRiskIsAFault) {
   // A clearance function that reports an obstacle beyond y = 1 m.
   flight.config.clearance_at = [](const Vec3& p) { return p.y() > 1.0 ? -0.5 : 1.0; };
   FixedRoutes planner({{"north", {Vec3(0.0, 2.0, 1.5)}}});
-  MissionExecutive mission(flight.sim, planner, flight.config);
-  const MissionReport report = mission.run({"north"});
+  const MissionReport report = fly(flight.sim, planner, flight.config, {"north"});
   EXPECT_EQ(report.outcome, MissionOutcome::kReturnedOnFault) << report.reason;
   EXPECT_NE(report.reason.find("collision risk"), std::string::npos) << report.reason;
   EXPECT_TRUE(report.landed);
@@ -199,10 +202,12 @@ TEST(MissionSafety, AnyCollisionOrForbiddenContactMakesTheMissionUnsafe) {
 }
 
 // Around the vehicle a mission flies: whether the last command it sent was zero rates.
-class CommandRecorder final : public TetheredVehicle {
+class CommandRecorder final : public SteppedVehicle {
  public:
-  explicit CommandRecorder(TetheredVehicle& inner) : inner_(inner) {}
-  Telemetry wait_for_telemetry() override { return inner_.wait_for_telemetry(); }
+  explicit CommandRecorder(SteppedVehicle& inner) : inner_(inner) {}
+  void advance() override { inner_.advance(); }
+  double time() const override { return inner_.time(); }
+  std::optional<Telemetry> latest_telemetry() const override { return inner_.latest_telemetry(); }
   void send(const VehicleCommand& command) override {
     still_ = command.length_rate == 0.0 && command.elevation_rate == 0.0 &&
              command.azimuth_rate == 0.0 && command.yaw_rate == 0.0 && command.gimbal_rate == 0.0;
@@ -219,7 +224,7 @@ class CommandRecorder final : public TetheredVehicle {
   std::size_t sent() const { return sent_; }
 
  private:
-  TetheredVehicle& inner_;
+  SteppedVehicle& inner_;
   bool still_ = true;
   std::size_t sent_ = 0;
 };
@@ -252,8 +257,7 @@ TEST(MissionExecutive, TheVehicleHoldsOnZeroRatesAcrossEveryLegBoundary) {
     FixedRoutes routes({{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8)}},
                         {"east", {Vec3(1.0, 1.0, 1.5), Vec3(1.0, -1.0, 1.5)}}});
     StillWhilePlanning planner(routes, vehicle);
-    MissionExecutive mission(vehicle, planner, flight.config);
-    const MissionReport report = mission.run({"north", "nowhere", "east"});
+    const MissionReport report = fly(vehicle, planner, flight.config, {"north", "nowhere", "east"});
     EXPECT_EQ(report.tasks_served, (std::vector<std::string>{"north", "east"})) << report.reason;
     EXPECT_EQ(planner.plans, 3);
     EXPECT_EQ(planner.moving, 0);
@@ -265,19 +269,117 @@ TEST(MissionExecutive, TheVehicleHoldsOnZeroRatesAcrossEveryLegBoundary) {
     FixedRoutes routes({{"far", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 3.0, 1.5), Vec3(-2.0, 3.0, 1.5)}},
                         {"north", {Vec3(0.0, 1.0, 1.5)}}});
     StillWhilePlanning planner(routes, vehicle);
-    MissionExecutive mission(vehicle, planner, flight.config);
-    const MissionReport report = mission.run({"far", "north"});
+    const MissionReport report = fly(vehicle, planner, flight.config, {"far", "north"});
     EXPECT_EQ(report.outcome, MissionOutcome::kReturnedOnFault) << report.reason;
     EXPECT_EQ(planner.moving, 0);
     EXPECT_TRUE(vehicle.still());  // landed on zero rates too
   }
 }
 
+// One control tick of a live loop: the vehicle moves on, the mission steps, its answer is sent.
+MissionTick tick(SteppedVehicle& vehicle, MissionExecutive& mission) {
+  vehicle.advance();
+  MissionTick out = mission.step(vehicle.time(), vehicle.latest_telemetry());
+  apply(out.command, out.request, vehicle);
+  return out;
+}
+
+bool still(const VehicleCommand& command) {
+  return command.length_rate == 0.0 && command.elevation_rate == 0.0 &&
+         command.azimuth_rate == 0.0 && command.yaw_rate == 0.0 && command.gimbal_rate == 0.0;
+}
+
+// As on a live loop, the plan is answered ticks after it was asked for (a worker thread): the
+// mission keeps stepping and the vehicle holds on zero rates until the answer comes.
+TEST(MissionExecutive, TheVehicleHoldsOnZeroRatesWhileAPlanIsUnderWay) {
+  Flight flight;
+  FixedRoutes planner({{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8)}}});
+  MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
+                           {"north"});
+  while (!mission.plan_request() && !mission.finished()) tick(flight.sim, mission);
+  ASSERT_TRUE(mission.plan_request().has_value());
+  const PlanRequest request = *mission.plan_request();
+  EXPECT_EQ(request.task, "north");
+  EXPECT_TRUE(request.from.isApprox(flight.config.hover_point));
+  const Vec3 before = flight.sim.true_position();
+  int ticks = 0;
+  int held = 0;
+  while (flight.sim.time() < request.requested_at + 2.0) {  // planning takes 2 s
+    const MissionTick out = tick(flight.sim, mission);
+    ++ticks;
+    held += still(out.command) && out.request == FlightRequest::kNone ? 1 : 0;
+    EXPECT_EQ(out.leg, kNoLeg);
+  }
+  EXPECT_GE(ticks, 39);
+  EXPECT_EQ(held, ticks);
+  EXPECT_LT((flight.sim.true_position() - before).norm(), 0.3);  // the hover's wander only
+  mission.plan_done(answer(planner, request));
+  EXPECT_FALSE(mission.plan_request().has_value());
+  while (!mission.finished()) tick(flight.sim, mission);
+  const MissionReport& report = mission.report();
+  EXPECT_EQ(report.outcome, MissionOutcome::kCompleted) << report.reason;
+  EXPECT_EQ(report.tasks_served, std::vector<std::string>{"north"});
+  EXPECT_GE(report.legs.at(0).execution.start_time, request.requested_at + 2.0);
+}
+
+// A plan not answered by its deadline is given up: the task is reported without a plan, the
+// mission goes on, and the late answer changes nothing.
+TEST(MissionExecutive, APlanPastItsDeadlineIsGivenUpAndItsLateAnswerIgnored) {
+  Flight flight;
+  flight.config.plan_deadline = 0.5;
+  FixedRoutes planner({{"north", {Vec3(0.0, 1.0, 1.5)}}, {"east", {Vec3(1.0, -1.0, 1.5)}}});
+  MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
+                           {"north", "east"});
+  mission.plan_done(PlanAnswer{});  // nothing asked yet: ignored
+  while (!mission.plan_request()) tick(flight.sim, mission);
+  const PlanRequest late = *mission.plan_request();
+  while (mission.plan_request() && mission.plan_request()->id == late.id) {
+    EXPECT_TRUE(still(tick(flight.sim, mission).command));
+  }
+  EXPECT_NEAR(flight.sim.time() - late.requested_at, 0.55, 0.051);
+  ASSERT_TRUE(mission.plan_request().has_value());
+  EXPECT_EQ(mission.plan_request()->task, "east");
+  const PlanRequest next = *mission.plan_request();
+  mission.plan_done(answer(planner, late));  // too late: ignored
+  EXPECT_EQ(mission.plan_request()->id, next.id);
+  mission.plan_done(answer(planner, next));
+  while (!mission.finished()) tick(flight.sim, mission);
+  const MissionReport& report = mission.report();
+  EXPECT_EQ(report.outcome, MissionOutcome::kPartial) << report.reason;
+  EXPECT_EQ(report.tasks_served, std::vector<std::string>{"east"});
+  ASSERT_FALSE(report.legs.empty());
+  EXPECT_FALSE(report.legs[0].planned);
+  EXPECT_NE(report.legs[0].reason.find("no plan within the 0.5 s deadline"), std::string::npos)
+      << report.legs[0].reason;
+}
+
+// In simulated time the clock waits for the planner: a seed flies the same mission again, to
+// the tick.
+TEST(MissionExecutive, ASeedFliesTheSameMissionTwice) {
+  std::vector<MissionReport> reports;
+  std::vector<Vec3> ends;
+  for (int run = 0; run < 2; ++run) {
+    Flight flight;
+    FixedRoutes planner(
+        {{"behind", {Vec3(1.0, 0.3, 1.4), Vec3(2.6, 0.5, 1.4), Vec3(3.2, 2.0, 1.4)}},
+         {"near", {Vec3(0.5, -1.0, 1.4)}}});
+    reports.push_back(fly(flight.sim, planner, flight.config, {"behind", "near"}));
+    ends.push_back(flight.sim.true_position());
+  }
+  ASSERT_EQ(reports[0].log.size(), reports[1].log.size());
+  for (std::size_t i = 0; i < reports[0].log.size(); ++i) {
+    EXPECT_EQ(reports[0].log[i].time, reports[1].log[i].time) << reports[0].log[i].what;
+    EXPECT_EQ(reports[0].log[i].what, reports[1].log[i].what);
+  }
+  EXPECT_EQ(ends[0], ends[1]);
+}
+
 // A vehicle that never leaves the platform.
-class GroundedVehicle final : public TetheredVehicle {
+class GroundedVehicle final : public SteppedVehicle {
  public:
-  Telemetry wait_for_telemetry() override {
-    time_ += 0.05;
+  void advance() override { time_ += 0.05; }
+  double time() const override { return time_; }
+  std::optional<Telemetry> latest_telemetry() const override {
     Telemetry telemetry;
     telemetry.time = time_;
     return telemetry;
@@ -299,8 +401,7 @@ TEST(MissionExecutive, AFailedTakeOffEndsTheMission) {
   FixedRoutes planner({{"north", {Vec3(0.0, 1.5, 1.5)}}});
   MissionConfig config;
   config.executor.take_off_timeout = 2.0;
-  MissionExecutive mission(vehicle, planner, config);
-  const MissionReport report = mission.run({"north"});
+  const MissionReport report = fly(vehicle, planner, config, {"north"});
   EXPECT_EQ(report.outcome, MissionOutcome::kNotFlying);
   EXPECT_TRUE(planner.starts.empty());
   EXPECT_NE(report.reason.find("take-off"), std::string::npos);

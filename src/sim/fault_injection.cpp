@@ -1,13 +1,12 @@
 #include "tava/sim/fault_injection.hpp"
 
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <utility>
 
 namespace tava {
 
-FaultInjectingVehicle::FaultInjectingVehicle(TetheredVehicle& vehicle,
+FaultInjectingVehicle::FaultInjectingVehicle(SteppedVehicle& vehicle,
                                              std::vector<TelemetryOutage> outages)
     : vehicle_(vehicle), outages_(std::move(outages)) {
   for (const TelemetryOutage& outage : outages_) {
@@ -19,21 +18,17 @@ FaultInjectingVehicle::FaultInjectingVehicle(TetheredVehicle& vehicle,
   }
 }
 
-Telemetry FaultInjectingVehicle::wait_for_telemetry() {
-  Telemetry telemetry = vehicle_.wait_for_telemetry();
+void FaultInjectingVehicle::advance() {
+  vehicle_.advance();
+  const std::optional<Telemetry> sample = vehicle_.latest_telemetry();
+  if (!sample) return;
   for (const TelemetryOutage& outage : outages_) {
-    if (telemetry.time >= outage.start && telemetry.time < outage.start + outage.duration) {
-      constexpr double kLost = std::numeric_limits<double>::quiet_NaN();
-      telemetry.arc_length = kLost;
-      telemetry.elevation = kLost;
-      telemetry.azimuth = kLost;
-      telemetry.gimbal_pitch = kLost;
-      telemetry.attitude = Eigen::Quaterniond(kLost, kLost, kLost, kLost);
+    if (sample->time >= outage.start && sample->time < outage.start + outage.duration) {
       ++samples_lost_;
-      break;
+      return;
     }
   }
-  return telemetry;
+  arrived_ = sample;
 }
 
 }  // namespace tava

@@ -16,14 +16,22 @@ TEST(FaultInjectingVehicle, LosesTelemetryOnlyInsideItsWindows) {
   TetheredUavSim sim(map, Vec3(0.0, 0.0, 0.1), 0.3, 10.0, RateLimits{}, SimConfig{});
   FaultInjectingVehicle vehicle(sim, {{1.0, 0.5}, {3.0, 0.25}});
   vehicle.take_off();
+  EXPECT_FALSE(vehicle.latest_telemetry().has_value());  // nothing before the first step
   std::size_t lost = 0;
   while (sim.time() < 4.0) {
-    const Telemetry telemetry = vehicle.wait_for_telemetry();
-    const bool inside = (telemetry.time >= 1.0 && telemetry.time < 1.5) ||
-                        (telemetry.time >= 3.0 && telemetry.time < 3.25);
-    EXPECT_EQ(std::isnan(telemetry.arc_length), inside) << telemetry.time;
-    EXPECT_EQ(std::isnan(telemetry.elevation), inside) << telemetry.time;
-    EXPECT_TRUE(std::isfinite(telemetry.time));
+    vehicle.advance();
+    const double now = vehicle.time();
+    const bool inside = (now >= 1.0 && now < 1.5) || (now >= 3.0 && now < 3.25);
+    ASSERT_TRUE(vehicle.latest_telemetry().has_value());
+    const Telemetry telemetry = *vehicle.latest_telemetry();
+    if (inside) {
+      // Nothing new arrives: the newest sample is from before the window, and grows old.
+      EXPECT_LT(telemetry.time, now - 1e-9) << now;
+      EXPECT_TRUE(telemetry.time < 1.0 || (telemetry.time >= 1.5 && telemetry.time < 3.0)) << now;
+    } else {
+      EXPECT_EQ(telemetry.time, now);
+      EXPECT_EQ(telemetry.arc_length, sim.latest_telemetry()->arc_length);
+    }
     lost += inside ? 1U : 0U;
   }
   EXPECT_EQ(vehicle.samples_lost(), lost);

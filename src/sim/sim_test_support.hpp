@@ -12,6 +12,12 @@
 
 namespace tava::test_support {
 
+// Advances the vehicle one telemetry period and returns the sample that arrived.
+inline Telemetry next_sample(SteppedVehicle& vehicle) {
+  vehicle.advance();
+  return *vehicle.latest_telemetry();
+}
+
 struct ChaseConfig {
   double gain = 1.0;           // 1/s: Cartesian velocity per metre of position error
   double top_speed = 0.5;      // m/s
@@ -60,7 +66,7 @@ inline bool fly_to(TetheredUavSim& sim, const Vec3& target, double tolerance, do
       break;
     }
     sim.send(chase(sim, target, config));
-    sim.wait_for_telemetry();
+    sim.advance();
   }
   sim.send(VehicleCommand{});
   return arrived;
@@ -71,7 +77,7 @@ inline bool take_off(TetheredUavSim& sim, double timeout = 60.0) {
   sim.take_off();
   const double end = sim.time() + timeout;
   while (sim.state() != FlightState::kFlying && sim.time() < end) {
-    sim.wait_for_telemetry();
+    sim.advance();
   }
   return sim.state() == FlightState::kFlying;
 }

@@ -143,11 +143,11 @@ TetheredUavSim::TetheredUavSim(const VoxelMap& map, const Vec3& reel, double uav
   last_clear_ = reel_;
 }
 
-Telemetry TetheredUavSim::wait_for_telemetry() {
+void TetheredUavSim::advance() {
   for (int step = 0; step < steps_per_telemetry_; ++step) {
     step_physics();
   }
-  return sense();
+  latest_ = sense();
 }
 
 void TetheredUavSim::send(const VehicleCommand& command) {

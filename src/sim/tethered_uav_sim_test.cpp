@@ -106,7 +106,7 @@ TEST(TetheredUavSim, HoverWanderMatchesThePublishedStability) {
     const Vec3 hold = sim.tether_polyline().front() + Vec3(0.0, 0.0, config.take_off_height);
     std::vector<Vec3> positions;
     while (sim.time() < 130.0) {
-      sim.wait_for_telemetry();
+      sim.advance();
       positions.push_back(sim.true_position());
     }
     Vec3 mean = Vec3::Zero();
@@ -135,7 +135,7 @@ std::vector<Telemetry> scripted_flight(std::uint64_t seed) {
   for (int tick = 0; tick < 600; ++tick) {
     if (tick == 100) sim.send({0.2, -0.1, 0.15, 0.3, -0.2});
     if (tick == 300) sim.send({-0.1, 0.05, -0.1, -0.3, 0.1});
-    samples.push_back(sim.wait_for_telemetry());
+    samples.push_back(test_support::next_sample(sim));
   }
   return samples;
 }
@@ -171,7 +171,7 @@ TEST(TetheredUavSim, TakeOffHoverLandAndMotorStop) {
   // Perched: rate commands are checked but do nothing; land() does nothing.
   sim.send({0.4, 0.2, 0.1, 0.3, 0.2});
   sim.land();
-  for (int tick = 0; tick < 20; ++tick) sim.wait_for_telemetry();
+  for (int tick = 0; tick < 20; ++tick) sim.advance();
   EXPECT_EQ(sim.state(), FlightState::kPerched);
   EXPECT_EQ(sim.true_position(), reel);
   EXPECT_NEAR(sim.tether_arc_length(), 0.0, 1e-12);
@@ -181,7 +181,7 @@ TEST(TetheredUavSim, TakeOffHoverLandAndMotorStop) {
   EXPECT_EQ(sim.state(), FlightState::kTakingOff);
   Telemetry telemetry;
   while (sim.state() == FlightState::kTakingOff) {
-    telemetry = sim.wait_for_telemetry();
+    telemetry = test_support::next_sample(sim);
     EXPECT_NEAR(sim.true_position().head<2>().norm(), reel.head<2>().norm(), 1e-12);
   }
   EXPECT_EQ(telemetry.state, FlightState::kFlying);
@@ -204,7 +204,7 @@ TEST(TetheredUavSim, TakeOffHoverLandAndMotorStop) {
   sim.send({0.5, 0.0, 0.0, 0.0, 0.0});  // ignored while landing
   while (sim.state() == FlightState::kLanding && sim.time() < landing_start + 60.0) {
     const double before = sim.tether_arc_length();
-    sim.wait_for_telemetry();
+    sim.advance();
     EXPECT_LE(sim.tether_arc_length(), before + 1e-9);
   }
   EXPECT_EQ(sim.state(), FlightState::kPerched);
@@ -221,7 +221,7 @@ TEST(TetheredUavSim, TakeOffHoverLandAndMotorStop) {
   const Vec3 stopped_at = sim.true_position();
   sim.motor_stop();
   EXPECT_EQ(sim.state(), FlightState::kMotorsStopped);
-  for (int tick = 0; tick < 40; ++tick) telemetry = sim.wait_for_telemetry();
+  for (int tick = 0; tick < 40; ++tick) telemetry = test_support::next_sample(sim);
   EXPECT_EQ(telemetry.state, FlightState::kMotorsStopped);
   const double floor_top = 0.0;
   EXPECT_NEAR(sim.true_position().z(), floor_top + kUavRadius + config.contact_offset, 1e-9);
@@ -229,7 +229,7 @@ TEST(TetheredUavSim, TakeOffHoverLandAndMotorStop) {
   sim.take_off();
   sim.land();
   sim.send({0.1, 0.1, 0.1, 0.1, 0.1});
-  for (int tick = 0; tick < 20; ++tick) sim.wait_for_telemetry();
+  for (int tick = 0; tick < 20; ++tick) sim.advance();
   EXPECT_EQ(sim.state(), FlightState::kMotorsStopped);
   EXPECT_EQ(count(sim, SimEvent::Kind::kCollision), 0U);
 }
@@ -248,7 +248,7 @@ TEST(TetheredUavSim, BadCommandsAreRejected) {
   command.gimbal_rate = -std::numeric_limits<double>::infinity();
   EXPECT_THROW(sim.send(command), CommandError);
   // A rejected command changes nothing: the vehicle still holds.
-  for (int tick = 0; tick < 20; ++tick) sim.wait_for_telemetry();
+  for (int tick = 0; tick < 20; ++tick) sim.advance();
   EXPECT_LT((sim.true_position() - before).norm(), 1e-12);
 }
 
@@ -261,13 +261,13 @@ TEST(TetheredUavSim, RateCommandsActInTetherCoordinates) {
   const TetherCoordinates start = to_tether(sim.true_position() - reel);
   // Azimuth only: length and elevation hold; after the lag, the azimuth turns at the rate.
   sim.send({0.0, 0.0, 0.1, 0.2, -0.1});
-  for (int tick = 0; tick < 100; ++tick) sim.wait_for_telemetry();  // 5 s
+  for (int tick = 0; tick < 100; ++tick) sim.advance();  // 5 s
   const TetherCoordinates after = to_tether(sim.true_position() - reel);
   EXPECT_NEAR(after.length, start.length, 2e-3);
   EXPECT_NEAR(after.elevation, start.elevation, 2e-3);
   const double lagged_seconds = 5.0 - config.response_time * (1.0 - std::exp(-5.0 / 0.3));
   EXPECT_NEAR(after.azimuth - start.azimuth, 0.1 * lagged_seconds, 2e-3);
-  const Telemetry telemetry = sim.wait_for_telemetry();
+  const Telemetry telemetry = test_support::next_sample(sim);
   EXPECT_NEAR(yaw_of(telemetry.attitude), 0.2 * (lagged_seconds + 0.05), 5e-3);
   EXPECT_NEAR(telemetry.gimbal_pitch, -0.1 * (lagged_seconds + 0.05), 5e-3);
   // The lean balances the tether: the body's up axis tilts away from the reel.
@@ -290,7 +290,7 @@ TEST(TetheredUavSim, StraightReadingIsHighAndWorsensWithLength) {
         reel + length * Vec3(std::cos(kPi / 6) * std::cos(-kPi / 4),
                              std::cos(kPi / 6) * std::sin(-kPi / 4), std::sin(kPi / 6));
     ASSERT_TRUE(fly_to(sim, target, 0.001, 60.0));
-    const Telemetry telemetry = sim.wait_for_telemetry();
+    const Telemetry telemetry = test_support::next_sample(sim);
     const Vec3 straight =
         reel +
         telemetry.arc_length * Vec3(std::cos(telemetry.elevation) * std::cos(telemetry.azimuth),
@@ -314,7 +314,7 @@ void check_wrap_and_release(bool slip) {
   TetheredUavSim sim = make_sim(iros_column().map, config);
   ASSERT_TRUE(test_support::take_off(sim));
   fly_path(sim, kBehindTheShaft);
-  for (int tick = 0; tick < 100; ++tick) sim.wait_for_telemetry();  // let contacts settle
+  for (int tick = 0; tick < 100; ++tick) sim.advance();  // let contacts settle
   const std::vector<SimContact>& contacts = sim.tether_contacts();
   ASSERT_EQ(contacts.size(), 2U);
   const ObjectId shaft = contacts[0].object;
@@ -378,7 +378,7 @@ std::size_t contacts_formed_hovering_on_the_wrap_line(double min_wrap_time, std:
   const std::size_t before = count(sim, SimEvent::Kind::kContactFormed);
   for (double end = sim.time() + 60.0; sim.time() < end;) {
     sim.send(test_support::chase(sim, on_line));
-    sim.wait_for_telemetry();
+    sim.advance();
   }
   EXPECT_EQ(count(sim, SimEvent::Kind::kCollision), 0U);
   return count(sim, SimEvent::Kind::kContactFormed) - before;
@@ -413,7 +413,7 @@ TEST(TetheredUavSim, FlyingIntoTheShaftIsOneCollisionPerContact) {
   ASSERT_TRUE(fly_to(sim, {1.1, 1.65, 1.15}, 0.005, 30.0));
   EXPECT_EQ(count(sim, SimEvent::Kind::kCollision), 0U);
   ASSERT_TRUE(fly_to(sim, {1.3, 1.65, 1.15}, 0.005, 30.0));
-  for (int tick = 0; tick < 40; ++tick) sim.wait_for_telemetry();
+  for (int tick = 0; tick < 40; ++tick) sim.advance();
   ASSERT_EQ(count(sim, SimEvent::Kind::kCollision), 1U);
   const SimEvent* collision = first(sim, SimEvent::Kind::kCollision);
   EXPECT_EQ(collision->object, "cardboard-shaft");
@@ -437,7 +437,7 @@ TEST(TetheredUavSim, TheReelsLengthHoldsTheUavBack) {
   // Pressing on outward does not pay out more, and does not make a new episode.
   sim.send({0.5, 0.0, 0.0, 0.0, 0.0});
   for (int tick = 0; tick < 100; ++tick) {
-    sim.wait_for_telemetry();
+    sim.advance();
     EXPECT_LE(sim.tether_arc_length(), max_length + 1e-9);
   }
   EXPECT_EQ(count(sim, SimEvent::Kind::kTetherAtMaxLength), 1U);

@@ -3,11 +3,15 @@
 // task, re-plan from where it is → return along the flown path, relaxing contacts in order →
 // land on the platform. Faults on the way out (collision risk, lost telemetry, the tether at its
 // limit) make it hold, then return and land; if the return fails too, it lands from where it is
-// (the vehicle reels in along its tether). It sees the vehicle through TetheredVehicle and the
-// planner through MissionPlanner, never the simulator or a scenario file.
+// (the vehicle reels in along its tether). It is a state machine stepped once per control tick
+// (`step`): it never waits, and asks for plans (`plan_request`) that its caller answers when
+// they are done (`plan_done`), on another thread or at once; the vehicle holds on zero rates
+// meanwhile. It never sees the vehicle, the simulator or a scenario file.
 #pragma once
 
+#include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,7 +54,29 @@ struct MissionConfig {
   double collision_risk_seconds = 1.0;
   // The clearance at a point, metres (e.g. from the distance field); empty: no such fault.
   std::function<double(const Vec3&)> clearance_at;
+  // A plan not answered within this is given up (the task is skipped, as one without a safe
+  // route; a late answer is ignored), seconds of the loop's clock.
+  double plan_deadline = 10.0;
 };
+
+// A plan the mission waits for: the route to the best viewpoint of `task` from `from`, where
+// the tether runs straight from the reel.
+struct PlanRequest {
+  std::uint64_t id = 0;  // the answer carries it back
+  std::string task;
+  Vec3 from = Vec3::Zero();
+  double requested_at = 0.0;  // the loop's clock, seconds
+};
+
+// The answer to a PlanRequest: a route, or why there is none.
+struct PlanAnswer {
+  std::uint64_t id = 0;
+  std::optional<MissionRoute> route;
+  std::string reason;  // when there is no route
+};
+
+// Answers `request` with `planner` (its InfeasibleError becomes the reason).
+PlanAnswer answer(MissionPlanner& planner, const PlanRequest& request);
 
 enum class MissionOutcome {
   kCompleted,        // every task served, returned and landed
@@ -108,17 +134,83 @@ inline constexpr std::size_t kNoLeg = static_cast<std::size_t>(-1);
 using MissionObserver =
     std::function<void(std::size_t leg, const Telemetry&, const FollowerStatus&)>;
 
+// One control tick's answer.
+struct MissionTick {
+  VehicleCommand command;  // to send this tick: zero unless a path is followed on good inputs
+  FlightRequest request = FlightRequest::kNone;
+  std::size_t leg = kNoLeg;  // the leg being flown, as an index in the report's legs
+  FollowerStatus status;     // the follower's, while a leg is flown
+};
+
 class MissionExecutive {
  public:
-  MissionExecutive(TetheredVehicle& vehicle, MissionPlanner& planner, const MissionConfig& config);
+  // Flies `tasks` in order from the platform and lands again. `limits` are the vehicle's,
+  // `control_period` the seconds between steps.
+  MissionExecutive(const RateLimits& limits, double control_period, const MissionConfig& config,
+                   std::vector<std::string> tasks);
+  MissionExecutive(const MissionExecutive&) = delete;  // its executor's fault check points here
+  MissionExecutive& operator=(const MissionExecutive&) = delete;
 
-  // Flies the tasks in order from the platform and lands again.
-  MissionReport run(const std::vector<std::string>& tasks, const MissionObserver& observer = {});
+  // One control tick at `now` with the newest telemetry sample, if any. Never waits.
+  MissionTick step(double now, const std::optional<Telemetry>& telemetry);
+  // The plan it waits for; the vehicle holds until plan_done answers it.
+  const std::optional<PlanRequest>& plan_request() const { return plan_request_; }
+  // An answer to plan_request(); one to any other request (e.g. past its deadline) is ignored.
+  void plan_done(PlanAnswer answer);
+
+  bool finished() const { return phase_ == Phase::kDone; }
+  const MissionReport& report() const { return report_; }
 
  private:
-  TetheredVehicle& vehicle_;
-  MissionPlanner& planner_;
+  enum class Phase {
+    kStart,
+    kTakingOff,
+    kPlanning,
+    kTransit,
+    kRetrace,
+    kReturn,
+    kFaultHold,
+    kLanding,
+    kDone
+  };
+
+  void on_done(const ExecutionResult& result);
+  void next_task();
+  void request_plan();
+  void start_transit(MissionRoute route);
+  // Reports the task as not planned, for `reason`, and goes on to the next.
+  void skip_task(std::string reason);
+  // Starts flying the flown path backwards down to waypoint `keep`; false when already there.
+  bool start_fly_back(Phase kind, std::size_t keep);
+  void append_flown(const std::vector<PlannedWaypoint>& route, std::size_t reached);
+  void finish_leg(const ExecutionResult& result);
+  void start_fault_hold();
+  void start_landing();
+  void finish(const ExecutionResult& landing);
+  // The fault check of outbound legs (the executor calls it every tick).
+  std::string fault_of(const Telemetry& telemetry, const FollowerStatus& status);
+  void log(double time, std::string what);
+
   MissionConfig config_;
+  std::vector<std::string> tasks_;
+  Executor executor_;
+  Phase phase_ = Phase::kStart;
+  MissionReport report_;
+  double now_ = 0.0;             // the clock of the last step
+  std::size_t next_task_ = 0;    // in tasks_
+  std::string task_;             // being served
+  Vec3 look_at_ = Vec3::Zero();  // where the camera looks on the way
+  std::optional<PlanRequest> plan_request_;
+  std::uint64_t plan_ids_ = 0;
+  std::optional<MissionLegReport> leg_;  // the leg being flown
+  std::vector<PlannedWaypoint> flown_;   // hover point to where the UAV is, as planned
+  std::size_t keep_ = 0;                 // a retrace or return ends at flown_[keep_]
+  bool all_served_ = true;
+  std::string fault_;
+  bool on_fault_ = false;  // finishing after a fault
+  bool return_failed_ = false;
+  double close_since_ = 0.0;  // the collision-risk clock
+  bool close_ = false;
 };
 
 }  // namespace tava

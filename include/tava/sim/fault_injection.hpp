@@ -1,28 +1,30 @@
-// Fault injection for missions in the simulator: a TetheredVehicle that passes everything to
-// another one, but loses its telemetry over given windows of time.
+// Fault injection for missions in the simulator: a SteppedVehicle that passes everything to
+// another one, but loses its link over given windows of time.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "tava/vehicle/tethered_vehicle.hpp"
 
 namespace tava {
 
-// Telemetry lost from `start` for `duration` seconds of vehicle time: the samples still come
-// (time and flight state stay valid) but the tether and attitude readings are NaN, as a
-// hardware adapter reports a dropped link.
+// The link lost from `start` for `duration` seconds of vehicle time: no samples arrive, so the
+// newest one grows old, as on hardware. Commands still reach the vehicle.
 struct TelemetryOutage {
   double start = 0.0;     // seconds
   double duration = 0.0;  // seconds
 };
 
-class FaultInjectingVehicle final : public TetheredVehicle {
+class FaultInjectingVehicle final : public SteppedVehicle {
  public:
   // `vehicle` must outlive this one. Throws std::invalid_argument on a negative or non-finite
   // window.
-  FaultInjectingVehicle(TetheredVehicle& vehicle, std::vector<TelemetryOutage> outages);
+  FaultInjectingVehicle(SteppedVehicle& vehicle, std::vector<TelemetryOutage> outages);
 
-  Telemetry wait_for_telemetry() override;
+  void advance() override;
+  double time() const override { return vehicle_.time(); }
+  std::optional<Telemetry> latest_telemetry() const override { return arrived_; }
   void send(const VehicleCommand& command) override { vehicle_.send(command); }
   void take_off() override { vehicle_.take_off(); }
   void land() override { vehicle_.land(); }
@@ -33,8 +35,9 @@ class FaultInjectingVehicle final : public TetheredVehicle {
   std::size_t samples_lost() const { return samples_lost_; }
 
  private:
-  TetheredVehicle& vehicle_;
+  SteppedVehicle& vehicle_;
   std::vector<TelemetryOutage> outages_;
+  std::optional<Telemetry> arrived_;  // the newest sample that got through
   std::size_t samples_lost_ = 0;
 };
 

@@ -86,14 +86,16 @@ struct SimContact {
 // The states (docs/architecture.md, "Simulator"): send() checks every command but keeps it only
 // in kFlying; take_off() acts only from kPerched and land() only from kFlying or kTakingOff,
 // and both are ignored otherwise; after motor_stop() the UAV falls onto what lies below it.
-class TetheredUavSim final : public TetheredVehicle {
+class TetheredUavSim final : public SteppedVehicle {
  public:
   // `map` must outlive the simulator. The UAV starts perched on the reel. `uav_radius` is the
   // airframe's (what collides), not the planner's flight tolerance.
   TetheredUavSim(const VoxelMap& map, const Vec3& reel, double uav_radius, double max_tether_length,
                  const RateLimits& limits, const SimConfig& config);
 
-  Telemetry wait_for_telemetry() override;
+  // Steps the physics by one telemetry period and senses a new sample.
+  void advance() override;
+  std::optional<Telemetry> latest_telemetry() const override { return latest_; }
   void send(const VehicleCommand& command) override;
   void take_off() override;
   void land() override;
@@ -101,8 +103,9 @@ class TetheredUavSim final : public TetheredVehicle {
   const RateLimits& limits() const override { return limits_; }
   double telemetry_period() const override { return config_.telemetry_period; }
 
+  double time() const override { return time_; }
+
   // Ground truth, for evaluation only: the executor never sees it.
-  double time() const { return time_; }
   const Vec3& true_position() const { return position_; }
   const std::vector<SimContact>& tether_contacts() const { return contacts_; }
   std::vector<Vec3> tether_polyline() const;  // reel, contacts, UAV
@@ -175,6 +178,7 @@ class TetheredUavSim final : public TetheredVehicle {
   double fall_speed_ = 0.0;
   double rest_height_ = 0.0;  // where a falling UAV comes to rest
   std::vector<SimEvent> events_;
+  std::optional<Telemetry> latest_;  // sensed at the end of the last advance()
 };
 
 }  // namespace tava

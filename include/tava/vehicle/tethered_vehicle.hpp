@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <optional>
 #include <stdexcept>
 
 #include "tava/core/rate_limits.hpp"
@@ -21,7 +22,9 @@ enum class FlightState {
 const char* to_string(FlightState state);
 
 struct Telemetry {
-  double time = 0.0;        // seconds since the vehicle started
+  // On the control loop's clock, seconds: when the simulator sampled it, or when the hardware
+  // adapter received it. The loop's `now` minus this is the sample's age.
+  double time = 0.0;
   double arc_length = 0.0;  // tether paid out from the reel (encoder), metres
   double elevation = 0.0;   // tether elevation at the UAV, up from horizontal, rad
   double azimuth = 0.0;     // tether azimuth at the UAV, world frame, rad
@@ -55,10 +58,10 @@ class TetheredVehicle {
  public:
   virtual ~TetheredVehicle() = default;
 
-  // Blocks until the next telemetry sample (hardware) or advances the simulation by one
-  // telemetry period (simulator), and returns it.
-  virtual Telemetry wait_for_telemetry() = 0;
-  // Sends rate commands; they hold until the next command. Throws CommandError.
+  // The newest telemetry sample, or nothing before the first; never waits. A lost link shows as
+  // no new samples: the newest one grows old.
+  virtual std::optional<Telemetry> latest_telemetry() const = 0;
+  // Sends rate commands; they hold until the next command. Never waits. Throws CommandError.
   virtual void send(const VehicleCommand& command) = 0;
   virtual void take_off() = 0;    // from kPerched: climb to the hover point above the reel
   virtual void land() = 0;        // from kFlying: reel in to the platform
@@ -66,6 +69,17 @@ class TetheredVehicle {
   virtual const RateLimits& limits() const = 0;
   // Seconds between telemetry samples.
   virtual double telemetry_period() const = 0;
+};
+
+// A vehicle whose time the caller steps: the simulator, and the doubles tests fly. The clock
+// of a simulated-time loop is its time().
+class SteppedVehicle : public TetheredVehicle {
+ public:
+  // Moves the vehicle on by one telemetry period; a new sample then arrives (unless the link is
+  // lost).
+  virtual void advance() = 0;
+  // Seconds since it started.
+  virtual double time() const = 0;
 };
 
 }  // namespace tava
