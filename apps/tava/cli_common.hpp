@@ -1,4 +1,4 @@
-// What the subcommands share: loading a scenario's map, writing results, exit codes.
+// What the subcommands share: registering themselves, writing results.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -8,19 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "tava/core/error.hpp"
 #include "tava/core/stopwatch.hpp"
-#include "tava/map/scalar_field.hpp"
-#include "tava/map/voxel_map.hpp"
 #include "tava/render/map_picture.hpp"
-#include "tava/scenario/scenario.hpp"
+#include "tava/session/loaded_map.hpp"
+#include "tava/session/plan_report.hpp"
 
 namespace tava::cli {
-
-// A command line that parsed but asks for something impossible (exit code 2).
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // A subcommand and what it does once its options are parsed; returns the exit code.
 struct Command {
@@ -42,29 +36,12 @@ void add_fly(CLI::App& app, CommandList& commands);
 void add_plan(CLI::App& app, CommandList& commands);
 void add_assist(CLI::App& app, CommandList& commands);
 
-// A scenario with its map built, and how long each step took.
-struct LoadedMap {
-  Scenario scenario;
-  VoxelMap map;
-  double load_ms = 0.0;
-  double build_ms = 0.0;
-};
-LoadedMap load_map(const std::string& scenario_path);
-
-// The fields `tava map` offers.
-enum class FieldName { kOccupancy, kDistance, kVisibility };
+// The fields `tava map` offers, by their names on the command line.
 const std::map<std::string, FieldName>& field_names();
-
-// Computes a distance or visibility field with the scenario's settings, logging progress;
-// `elapsed_ms` receives the time it took.
-ScalarField compute_field(FieldName field, const LoadedMap& loaded, double& elapsed_ms);
 
 // Writes `text` to `out_path`, or to stdout when the path is empty; UsageError (exit 2) when it
 // cannot: the command line named a file that cannot be written.
 void write_text(const std::string& text, const std::string& out_path);
-
-// A point or vector as a JSON array [x, y, z].
-nlohmann::json json_of(const Vec3& v);
 
 // Writes `result` as indented JSON to `out_path`, or to stdout when the path is empty.
 void write_json(const nlohmann::json& result, const std::string& out_path);

@@ -12,14 +12,14 @@
 #include <optional>
 
 #include "cli_common.hpp"
-#include "flight_setup.hpp"
+#include "flight_options.hpp"
 #include "path_check.hpp"
-#include "plan_pipeline.hpp"
 #include "tava/assist/executor.hpp"
 #include "tava/assist/flight_metrics.hpp"
 #include "tava/assist/stepped_flight.hpp"
 #include "tava/core/angles.hpp"
 #include "tava/core/error.hpp"
+#include "tava/session/planning_setup.hpp"
 #include "tava/sim/tethered_uav_sim.hpp"
 #include "tava/tether/contact_edge.hpp"
 #include "tava/tether/contact_planner.hpp"
@@ -34,8 +34,8 @@ struct FlyOptions {
   std::string task;
   std::uint64_t seed = 1;
   double hold = 0.0;
-  double settle = 0.0;   // seconds of the hold left out of its statistics (the UAV settling)
-  FlightOptions flight;  // localization, hover wander, tensions, plausibility margin
+  double settle = 0.0;    // seconds of the hold left out of its statistics (the UAV settling)
+  FlightSettings flight;  // localization, hover wander, tensions, plausibility margin
   double smoothness_step = 0.5;
   bool contact_slip = true;
   bool contact_feedback = true;  // the follower moves contacts along their edges

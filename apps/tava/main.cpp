@@ -21,7 +21,7 @@ int exit_code(tava::ExitCode code) { return static_cast<int>(code); }
 int run_guarded(const std::function<int()>& run) {
   try {
     return run();
-  } catch (const tava::cli::UsageError& error) {
+  } catch (const tava::UsageError& error) {
     spdlog::error("{}", error.what());
     return exit_code(tava::ExitCode::kUsage);
   } catch (const tava::InputError& error) {

@@ -8,11 +8,12 @@
 #include <chrono>
 
 #include "cli_common.hpp"
-#include "plan_baselines.hpp"
-#include "plan_pipeline.hpp"
-#include "task_views.hpp"
 #include "tava/core/angles.hpp"
 #include "tava/io/path_file.hpp"
+#include "tava/session/plan_baselines.hpp"
+#include "tava/session/plan_report.hpp"
+#include "tava/session/planning_setup.hpp"
+#include "tava/session/task_views.hpp"
 
 namespace tava::cli {
 namespace {

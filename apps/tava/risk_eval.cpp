@@ -12,11 +12,11 @@
 #include "cli_common.hpp"
 #include "contact_events.hpp"
 #include "path_check.hpp"
-#include "plan_pipeline.hpp"
 #include "tava/core/error.hpp"
 #include "tava/io/path_file.hpp"
 #include "tava/plan/task_planner.hpp"
 #include "tava/risk/risk_evaluator.hpp"
+#include "tava/session/planning_setup.hpp"
 #include "tava/tether/contact_planner.hpp"
 
 namespace tava::cli {

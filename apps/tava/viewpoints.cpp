@@ -6,11 +6,11 @@
 #include <chrono>
 
 #include "cli_common.hpp"
-#include "task_views.hpp"
 #include "tava/core/angles.hpp"
 #include "tava/core/error.hpp"
 #include "tava/map/distance_field.hpp"
 #include "tava/map/inflation.hpp"
+#include "tava/session/task_views.hpp"
 #include "tava/viewpoint/quality_map.hpp"
 #include "tava/viewpoint/study.hpp"
 

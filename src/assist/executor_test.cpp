@@ -92,9 +92,10 @@ ExecutionResult take_off(SteppedVehicle& vehicle, Executor& executor) {
   return fly_activity(vehicle, executor);
 }
 
-ExecutorConfig straight_config() {
+ExecutorConfig straight_config(double bad_input_limit = ExecutorConfig{}.bad_input_limit) {
   ExecutorConfig config;
   config.follower.localization = LocalizationModel::kStraight;
+  config.bad_input_limit = bad_input_limit;
   return config;
 }
 
@@ -114,8 +115,7 @@ TEST(Executor, TakesOffAndFliesEveryWaypoint) {
 
 TEST(Executor, HoldsOnBadTelemetryThenAborts) {
   IdealVehicle vehicle;
-  ExecutorConfig config = straight_config();
-  config.bad_input_limit = 1.0;
+  const ExecutorConfig config = straight_config(1.0);
   Executor executor(vehicle.limits(), vehicle.telemetry_period(), config);
   ASSERT_EQ(take_off(vehicle, executor).outcome, ExecutionOutcome::kCompleted);
   vehicle.corrupt_from(3.0);
@@ -130,8 +130,7 @@ TEST(Executor, HoldsOnBadTelemetryThenAborts) {
 
 TEST(Executor, HoldsWhenTheEstimateIsImplausible) {
   IdealVehicle vehicle;
-  ExecutorConfig config = straight_config();
-  config.bad_input_limit = 1.0;
+  ExecutorConfig config = straight_config(1.0);
   // A wall at x = 1 that the estimate may not cross.
   config.estimate_plausible = [](const Vec3& estimate) { return estimate.x() < 1.0; };
   Executor executor(vehicle.limits(), vehicle.telemetry_period(), config);
@@ -163,17 +162,11 @@ TEST(Executor, TimesOut) {
   EXPECT_EQ(result.outcome, ExecutionOutcome::kTimedOut);
 }
 
-bool still(const VehicleCommand& command) {
-  return command.length_rate == 0.0 && command.elevation_rate == 0.0 &&
-         command.azimuth_rate == 0.0 && command.yaw_rate == 0.0 && command.gimbal_rate == 0.0;
-}
-
 // A lost link is no new samples: within telemetry_timeout the last command stands, then it
 // holds on zero rates, and after bad_input_limit it gives up.
 TEST(Executor, ALostLinkHoldsOnZeroRatesThenAborts) {
   IdealVehicle vehicle;
-  ExecutorConfig config = straight_config();
-  config.bad_input_limit = 1.0;
+  const ExecutorConfig config = straight_config(1.0);
   Executor executor(vehicle.limits(), vehicle.telemetry_period(), config);
   ASSERT_EQ(take_off(vehicle, executor).outcome, ExecutionOutcome::kCompleted);
   vehicle.silence(3.0, std::numeric_limits<double>::infinity());
@@ -188,8 +181,7 @@ TEST(Executor, ALostLinkHoldsOnZeroRatesThenAborts) {
 
 TEST(Executor, ItFliesOnWhenTheLinkComesBack) {
   IdealVehicle vehicle;
-  ExecutorConfig config = straight_config();
-  config.bad_input_limit = 2.0;
+  const ExecutorConfig config = straight_config(2.0);
   Executor executor(vehicle.limits(), vehicle.telemetry_period(), config);
   ASSERT_EQ(take_off(vehicle, executor).outcome, ExecutionOutcome::kCompleted);
   vehicle.silence(3.0, 4.0);
@@ -208,7 +200,7 @@ TEST(Executor, AStepNeverWaitsAndRepeatsItsCommandBetweenSamples) {
   IdealVehicle vehicle;
   Executor executor(vehicle.limits(), vehicle.telemetry_period(), straight_config());
   const ExecutorTick idle = executor.step(0.0, std::nullopt);
-  EXPECT_TRUE(still(idle.command));
+  EXPECT_TRUE(holds_still(idle.command));
   EXPECT_FALSE(idle.result.has_value());
   ASSERT_EQ(take_off(vehicle, executor).outcome, ExecutionOutcome::kCompleted);
 
@@ -221,7 +213,7 @@ TEST(Executor, AStepNeverWaitsAndRepeatsItsCommandBetweenSamples) {
   vehicle.advance();
   const std::optional<Telemetry> sample = vehicle.latest_telemetry();
   const ExecutorTick first = executor.step(vehicle.time(), sample);
-  ASSERT_FALSE(still(first.command));
+  ASSERT_FALSE(holds_still(first.command));
   const ExecutorTick between = executor.step(vehicle.time() + 0.02, sample);
   EXPECT_EQ(between.command.length_rate, first.command.length_rate);
   EXPECT_EQ(between.command.elevation_rate, first.command.elevation_rate);
@@ -229,7 +221,7 @@ TEST(Executor, AStepNeverWaitsAndRepeatsItsCommandBetweenSamples) {
   EXPECT_EQ(between.status.waypoint, first.status.waypoint);
   // The same sample past telemetry_timeout is no telemetry: zero rates, and why.
   const ExecutorTick stale = executor.step(vehicle.time() + 0.3, sample);
-  EXPECT_TRUE(still(stale.command));
+  EXPECT_TRUE(holds_still(stale.command));
   EXPECT_TRUE(stale.status.holding);
   EXPECT_NE(stale.status.hold_reason.find("no telemetry for 0.30 s"), std::string::npos)
       << stale.status.hold_reason;

@@ -209,8 +209,7 @@ class CommandRecorder final : public SteppedVehicle {
   double time() const override { return inner_.time(); }
   std::optional<Telemetry> latest_telemetry() const override { return inner_.latest_telemetry(); }
   void send(const VehicleCommand& command) override {
-    still_ = command.length_rate == 0.0 && command.elevation_rate == 0.0 &&
-             command.azimuth_rate == 0.0 && command.yaw_rate == 0.0 && command.gimbal_rate == 0.0;
+    still_ = holds_still(command);
     ++sent_;
     inner_.send(command);
   }
@@ -284,11 +283,6 @@ MissionTick tick(SteppedVehicle& vehicle, MissionExecutive& mission) {
   return out;
 }
 
-bool still(const VehicleCommand& command) {
-  return command.length_rate == 0.0 && command.elevation_rate == 0.0 &&
-         command.azimuth_rate == 0.0 && command.yaw_rate == 0.0 && command.gimbal_rate == 0.0;
-}
-
 // As on a live loop, the plan is answered ticks after it was asked for (a worker thread): the
 // mission keeps stepping and the vehicle holds on zero rates until the answer comes.
 TEST(MissionExecutive, TheVehicleHoldsOnZeroRatesWhileAPlanIsUnderWay) {
@@ -307,7 +301,7 @@ TEST(MissionExecutive, TheVehicleHoldsOnZeroRatesWhileAPlanIsUnderWay) {
   while (flight.sim.time() < request.requested_at + 2.0) {  // planning takes 2 s
     const MissionTick out = tick(flight.sim, mission);
     ++ticks;
-    held += still(out.command) && out.request == FlightRequest::kNone ? 1 : 0;
+    held += holds_still(out.command) && out.request == FlightRequest::kNone ? 1 : 0;
     EXPECT_EQ(out.leg, kNoLeg);
   }
   EXPECT_GE(ticks, 39);
@@ -334,7 +328,7 @@ TEST(MissionExecutive, APlanPastItsDeadlineIsGivenUpAndItsLateAnswerIgnored) {
   while (!mission.plan_request()) tick(flight.sim, mission);
   const PlanRequest late = *mission.plan_request();
   while (mission.plan_request() && mission.plan_request()->id == late.id) {
-    EXPECT_TRUE(still(tick(flight.sim, mission).command));
+    EXPECT_TRUE(holds_still(tick(flight.sim, mission).command));
   }
   EXPECT_NEAR(flight.sim.time() - late.requested_at, 0.55, 0.051);
   ASSERT_TRUE(mission.plan_request().has_value());

@@ -32,6 +32,13 @@ class InputError : public std::runtime_error {
   std::string message_;
 };
 
+// A request that parsed but asks for something impossible, e.g. an output file that cannot be
+// written (exit code 2, as a bad command line).
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // The input is valid but asks for something no safe answer satisfies (exit code 4).
 class InfeasibleError : public std::runtime_error {
  public:

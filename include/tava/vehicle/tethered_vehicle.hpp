@@ -44,6 +44,12 @@ struct VehicleCommand {
   double gimbal_rate = 0.0;     // rad/s of gimbal pitch
 };
 
+// Every rate zero: the vehicle holds its tether angles and length (and its view).
+inline bool holds_still(const VehicleCommand& command) {
+  return command.length_rate == 0.0 && command.elevation_rate == 0.0 &&
+         command.azimuth_rate == 0.0 && command.yaw_rate == 0.0 && command.gimbal_rate == 0.0;
+}
+
 // A command that is not finite or exceeds the vehicle's limits; the message names the field.
 class CommandError : public std::invalid_argument {
  public:

@@ -1,19 +1,18 @@
-#include "flight_setup.hpp"
+#include "tava/session/flight_setup.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <optional>
 #include <string>
 
+#include "tava/core/error.hpp"
+#include "tava/session/plan_report.hpp"
 #include "tava/sim/hover_disturbance.hpp"
 
-namespace tava::cli {
-
-namespace {
+namespace tava {
 
 const std::map<std::string, LocalizationModel>& localization_names() {
   static const std::map<std::string, LocalizationModel> names = {
@@ -21,42 +20,6 @@ const std::map<std::string, LocalizationModel>& localization_names() {
       {"catenary", LocalizationModel::kCatenary},
       {"two-ended", LocalizationModel::kTwoEndedCatenary}};
   return names;
-}
-
-}  // namespace
-
-void add_flight_options(CLI::App& command, FlightOptions& options) {
-  const std::map<std::string, PrimitiveKind> primitives = {{"position", PrimitiveKind::kPosition},
-                                                           {"velocity", PrimitiveKind::kVelocity}};
-  command.add_option("--primitive", options.primitive, "motion primitive")
-      ->transform(CLI::CheckedTransformer(primitives, CLI::ignore_case));
-  command.add_option("--trace", options.trace, "per-tick trace (CSV)");
-  command
-      .add_option("--localization", options.localization,
-                  "localization model: two-ended (catenary through both ends, tension from "
-                  "the free-body diagram), catenary (the paper's half-catenary) or straight")
-      ->transform(CLI::CheckedTransformer(localization_names(), CLI::ignore_case));
-  command
-      .add_option("--hover-wander", options.hover_wander,
-                  "hover disturbance, per-axis std. dev. in metres")
-      ->check(CLI::Range(0.0, 2.0));
-  command
-      .add_option("--plausibility-margin", options.plausibility_margin,
-                  "hold when the estimate leaves the map by more than this, metres")
-      ->check(CLI::Range(0.0, 100.0));
-  command
-      .add_option("--sim-tension", options.sim_tension,
-                  "the simulated tether's horizontal tension, newtons")
-      ->check(CLI::Range(0.02, 5.0));
-  command
-      .add_option("--prior-tension", options.prior_tension,
-                  "the tension estimate's starting value, newtons")
-      ->check(CLI::Range(TensionEstimateConfig{}.min_tension, TensionEstimateConfig{}.max_tension));
-  command
-      .add_option("--wander-radius", options.wander_radius,
-                  "edges the free segment passes this close to, metres, may be wrapped: the "
-                  "follower tests them too (0: only the planned contacts)")
-      ->check(CLI::Range(0.0, 1.0));
 }
 
 const char* localization_name(LocalizationModel model) {
@@ -68,12 +31,12 @@ const char* localization_name(LocalizationModel model) {
   return "unknown";
 }
 
-SimConfig sim_config_for(const Scenario& scenario, std::uint64_t seed, const FlightOptions& options,
-                         bool contact_slip) {
+SimConfig sim_config_for(const Scenario& scenario, std::uint64_t seed,
+                         const FlightSettings& settings, bool contact_slip) {
   SimConfig config;
   config.seed = seed;
-  config.hover_wander = options.hover_wander;
-  config.horizontal_tension = options.sim_tension;
+  config.hover_wander = settings.hover_wander;
+  config.horizontal_tension = settings.sim_tension;
   config.contact_slip = contact_slip;
   config.take_off_height = scenario.uav.hover_height;
   const double excursion = wander_excursion_95(config.hover_wander);
@@ -89,15 +52,16 @@ SimConfig sim_config_for(const Scenario& scenario, std::uint64_t seed, const Fli
   return config;
 }
 
-void configure_executor(const FlightOptions& options, const VoxelMap& map, ExecutorConfig& config) {
-  config.follower.primitive = options.primitive;
-  config.follower.localization = options.localization;
-  config.tension.prior_tension = options.prior_tension;
-  config.estimate_plausible = plausible_estimate_rule(map, options.plausibility_margin);
+void configure_executor(const FlightSettings& settings, const VoxelMap& map,
+                        ExecutorConfig& config) {
+  config.follower.primitive = settings.primitive;
+  config.follower.localization = settings.localization;
+  config.tension.prior_tension = settings.prior_tension;
+  config.estimate_plausible = plausible_estimate_rule(map, settings.plausibility_margin);
   config.follower.wander_contact = nullptr;
-  if (options.wander_radius > 0.0) {
+  if (settings.wander_radius > 0.0) {
     WanderContactConfig wander;
-    wander.radius = options.wander_radius;
+    wander.radius = settings.wander_radius;
     config.follower.wander_contact = wander_contact_lookup(map, wander);
   }
 }
@@ -170,4 +134,4 @@ std::size_t count_events(const TetheredUavSim& sim, SimEvent::Kind kind) {
   return count;
 }
 
-}  // namespace tava::cli
+}  // namespace tava

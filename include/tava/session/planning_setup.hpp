@@ -1,18 +1,19 @@
-// What `tava plan` and `tava assist` share: a scenario's fields, computed once, and the plan
-// for a task from a start, as JSON.
+// The planner as every front end builds it from a scenario: its fields, inflated map, tether
+// clearance and wrap margin, computed once; a task's valued views; the plan for a task from a
+// start.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <string>
 
-#include "cli_common.hpp"
 #include "tava/map/inflation.hpp"
 #include "tava/map/tether_margin.hpp"
 #include "tava/plan/task_planner.hpp"
 #include "tava/risk/risk_model.hpp"
+#include "tava/session/loaded_map.hpp"
 #include "tava/tether/wrap_margin.hpp"
 #include "tava/viewpoint/quality_map.hpp"
 
-namespace tava::cli {
+namespace tava {
 
 // A task's valued views.
 struct TaskViews {
@@ -23,8 +24,11 @@ struct TaskViews {
 
 class PlanningSetup {
  public:
-  // Computes the distance and visibility fields and the inflated map (logged, timed).
+  // Computes the distance and visibility fields and the inflated map (logged, timed). `loaded`
+  // must outlive the setup.
   explicit PlanningSetup(const LoadedMap& loaded);
+  PlanningSetup(const PlanningSetup&) = delete;  // its wrap margin refers to its own fields
+  PlanningSetup& operator=(const PlanningSetup&) = delete;
 
   PlanningWorld world() const;
   const RiskModel& risk_model() const { return model_; }
@@ -43,6 +47,8 @@ class PlanningSetup {
   const ScalarField& distance() const { return distance_; }
   const ScalarField& visibility() const { return visibility_; }
   const InflatedMask& inflated() const { return inflated_; }
+  const TetherClearance& tether_clearance() const { return tether_clearance_; }
+  const WrapMargin& wrap_margin() const { return wrap_margin_; }
   double fields_ms() const { return fields_ms_; }
 
  private:
@@ -56,9 +62,4 @@ class PlanningSetup {
   double fields_ms_ = 0.0;
 };
 
-// The plan's JSON (docs/formats.md, "tava plan"): viewpoint, path with contacts, risk,
-// reward, utility, breakdown, alternatives, search statistics and timings.
-nlohmann::json plan_json(const LoadedMap& loaded, const PlanningSetup& setup, const TaskSpec& task,
-                         const Vec3& start, const TaskViews& views, const TaskPlan& plan);
-
-}  // namespace tava::cli
+}  // namespace tava

@@ -1,27 +1,25 @@
-// What `tava fly` and `tava assist` share to fly in the simulator: their flight options, the
-// simulator as the scenario describes it, and the executor's localization, tension prior and
-// rule for an estimate that cannot be right.
+// What every front end that flies the simulator shares: the flight settings, the simulator as
+// the scenario describes it, the executor's localization, tension prior and rule for an
+// estimate that cannot be right, and the records kept against ground truth.
 #pragma once
 
 #include <cstdint>
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 
-#include "cli_common.hpp"
 #include "tava/assist/executor.hpp"
+#include "tava/scenario/scenario.hpp"
 #include "tava/sim/tethered_uav_sim.hpp"
 #include "tava/tether/wander_contact.hpp"
 
-namespace CLI {
-class App;
-}  // namespace CLI
+namespace tava {
 
-namespace tava::cli {
-
-// The options both commands take (docs/formats.md, "tava fly").
-struct FlightOptions {
+// How a simulated flight is flown and sensed (docs/formats.md, "tava fly": each has an option).
+struct FlightSettings {
   PrimitiveKind primitive = PrimitiveKind::kPosition;  // --primitive position|velocity
   std::string trace;  // --trace: the per-tick trace (CSV); none when empty
   LocalizationModel localization = LocalizationModel::kTwoEndedCatenary;  // --localization
@@ -35,20 +33,21 @@ struct FlightOptions {
                                                         // segment passes this close to are
                                                         // candidates (0: planned ones only)
 };
-void add_flight_options(CLI::App& command, FlightOptions& options);
-
-// "straight", "catenary" (the paper's half-catenary) or "two-ended".
+// The localization models by name: "straight", "catenary" (the paper's half-catenary) and
+// "two-ended".
+const std::map<std::string, LocalizationModel>& localization_names();
 const char* localization_name(LocalizationModel model);
 
 // The simulator's settings for a scenario: seed, hover disturbance, tether tension, contact
 // slip, and the scenario's hover height as the take-off height.
-SimConfig sim_config_for(const Scenario& scenario, std::uint64_t seed, const FlightOptions& options,
-                         bool contact_slip);
+SimConfig sim_config_for(const Scenario& scenario, std::uint64_t seed,
+                         const FlightSettings& settings, bool contact_slip);
 
 // The executor's primitive, localization model, tension prior, wander contacts and
-// plausibility rule from the options.
+// plausibility rule from the settings.
 // `map` must outlive the executor.
-void configure_executor(const FlightOptions& options, const VoxelMap& map, ExecutorConfig& config);
+void configure_executor(const FlightSettings& settings, const VoxelMap& map,
+                        ExecutorConfig& config);
 
 // Localization has failed when it puts the UAV inside an obstacle or more than `margin` metres
 // outside the map (beyond what sag, noise and wander explain near the map's sides). `map`
@@ -91,4 +90,4 @@ nlohmann::json events_json(const TetheredUavSim& sim);
 // How many of the simulator's events are of this kind.
 std::size_t count_events(const TetheredUavSim& sim, SimEvent::Kind kind);
 
-}  // namespace tava::cli
+}  // namespace tava

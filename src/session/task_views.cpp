@@ -1,9 +1,9 @@
-#include "task_views.hpp"
+#include "tava/session/task_views.hpp"
 
 #include "tava/core/error.hpp"
 #include "tava/viewpoint/study.hpp"
 
-namespace tava::cli {
+namespace tava {
 
 const TaskSpec& find_task_or_fail(const Scenario& scenario, const std::string& name) {
   if (const TaskSpec* task = scenario.find_task(name)) return *task;
@@ -32,4 +32,4 @@ QualityModel quality_model_for(const Scenario& scenario, const TaskSpec& task) {
                        task.name + "', " + scenario.source + ":" + std::to_string(task.line) + ")");
 }
 
-}  // namespace tava::cli
+}  // namespace tava

@@ -1,4 +1,4 @@
-#include "plan_baselines.hpp"
+#include "tava/session/plan_baselines.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -8,11 +8,12 @@
 #include <stdexcept>
 
 #include "tava/core/error.hpp"
+#include "tava/core/stopwatch.hpp"
 #include "tava/core/tether_coordinates.hpp"
 #include "tava/plan/plain_search.hpp"
 #include "tava/plan/risk_costs.hpp"
 
-namespace tava::cli {
+namespace tava {
 namespace {
 
 double polyline_length(const std::vector<Vec3>& points) {
@@ -146,4 +147,4 @@ nlohmann::json baselines_json(const TaskPlan& plan, const PlanBaselines& baselin
                      "elements at each voxel entered")}};
 }
 
-}  // namespace tava::cli
+}  // namespace tava

@@ -22,10 +22,10 @@
 #include <string>
 #include <vector>
 
-#include "plan_pipeline.hpp"
 #include "tava/plan/task_planner.hpp"
+#include "tava/session/planning_setup.hpp"
 
-namespace tava::cli {
+namespace tava {
 
 struct BaselineConfig {
   double shortest_length_weight = 1.0;  // cost per metre of the shortest-path baseline
@@ -66,4 +66,4 @@ PlanBaselines plan_baselines(const PlanningSetup& setup, const TaskPlan& plan,
 // `shortest`, `additive_state_risk`.
 nlohmann::json baselines_json(const TaskPlan& plan, const PlanBaselines& baselines);
 
-}  // namespace tava::cli
+}  // namespace tava

@@ -6,7 +6,7 @@
 #include "tava/scenario/scenario.hpp"
 #include "tava/viewpoint/quality_map.hpp"
 
-namespace tava::cli {
+namespace tava {
 
 // The scenario's task of this name; InputError listing the tasks when there is none.
 const TaskSpec& find_task_or_fail(const Scenario& scenario, const std::string& name);
@@ -15,4 +15,4 @@ const TaskSpec& find_task_or_fail(const Scenario& scenario, const std::string& n
 // when the scenario names no study or the study has no trials for the affordance.
 QualityModel quality_model_for(const Scenario& scenario, const TaskSpec& task);
 
-}  // namespace tava::cli
+}  // namespace tava

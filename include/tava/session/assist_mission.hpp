@@ -1,0 +1,54 @@
+// The autonomous mission in the simulator, composed as every front end composes it: the
+// scenario's planner (ScenarioPlanner), the simulator behind a fault-injecting link, the
+// executor and mission configured from the scenario, flown in simulated time, and the report
+// against the simulator's ground truth (docs/formats.md, "tava assist").
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "tava/assist/mission.hpp"
+#include "tava/core/error.hpp"
+#include "tava/session/flight_setup.hpp"
+#include "tava/session/loaded_map.hpp"
+#include "tava/session/planning_setup.hpp"
+#include "tava/sim/fault_injection.hpp"
+
+namespace tava {
+
+struct AssistSettings {
+  std::vector<std::string> tasks;          // served in this order
+  std::map<std::string, Vec3> viewpoints;  // a task's manual viewpoint; the rest by utility
+  std::vector<TelemetryOutage> outages;    // link losses to inject
+  std::uint64_t seed = 1;                  // the simulator's
+  double view_hold = MissionConfig{}.view_hold_seconds;  // seconds on each task
+  FlightSettings flight;  // primitive, localization, wander, tensions, trace
+  bool figure = false;    // draw the mission figure
+};
+
+struct AssistResult {
+  nlohmann::json report;  // docs/formats.md, "tava assist"
+  std::string figure;     // SVG, when asked for
+  // kOk; kInfeasible when a task had no safe plan; kUnsafe when the airframe touched an
+  // obstacle or the tether wrapped an object that forbids it (whatever the executive made of
+  // it).
+  ExitCode exit_code = ExitCode::kOk;
+  std::string summary;  // one line for a person
+  std::string reason;   // what went wrong, when something did
+};
+
+// The mission's configuration for the scenario: hover point, tether length, view hold, the
+// executor from `flight`, contact feedback from the map's edges, and the collision-risk fault
+// on the distance field less the flight tolerance. `setup` must outlive it.
+MissionConfig mission_config_for(const PlanningSetup& setup, const FlightSettings& flight,
+                                 double view_hold);
+
+// Flies the mission. InputError (before anything flies) for an unknown task or a manual
+// viewpoint outside the map or within the UAV's radius of an obstacle; UsageError when the trace
+// cannot be written.
+AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings& settings);
+
+}  // namespace tava

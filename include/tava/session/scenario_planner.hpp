@@ -1,0 +1,38 @@
+// The risk-aware planner behind a mission, as every front end builds it: the scenario's fields,
+// computed once (PlanningSetup), and each task's valued views, computed on first use. It keeps
+// each plan's JSON for the report.
+#pragma once
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tava/assist/mission.hpp"
+#include "tava/session/planning_setup.hpp"
+
+namespace tava {
+
+class ScenarioPlanner final : public MissionPlanner {
+ public:
+  // `manual`: a viewpoint per task, flown to instead of the best by utility. Checked here,
+  // before anything flies: InputError when a task is not the scenario's, or its viewpoint lies
+  // outside the map or within the UAV's radius of an obstacle. `setup` must outlive this.
+  explicit ScenarioPlanner(const PlanningSetup& setup,
+                           const std::map<std::string, Vec3>& manual = {});
+
+  // plan_task from `from` over the task's views; InfeasibleError when there is no safe route.
+  // One plan at a time (it caches views and keeps the plans' JSON).
+  MissionRoute plan_to(const std::string& task_name, const Vec3& from) override;
+
+  // Every plan made so far (docs/formats.md, "tava plan"), in order.
+  const nlohmann::json& plans() const { return plans_; }
+
+ private:
+  const TaskViews& views_of(const TaskSpec& task);
+
+  const PlanningSetup& setup_;
+  std::map<std::string, TaskViews> views_;
+  nlohmann::json plans_ = nlohmann::json::array();
+};
+
+}  // namespace tava

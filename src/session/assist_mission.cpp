@@ -1,0 +1,257 @@
+#include "tava/session/assist_mission.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "tava/assist/flight_metrics.hpp"
+#include "tava/assist/stepped_flight.hpp"
+#include "tava/core/stopwatch.hpp"
+#include "tava/render/mission_figure.hpp"
+#include "tava/session/plan_report.hpp"
+#include "tava/session/scenario_planner.hpp"
+#include "tava/session/task_views.hpp"
+#include "tava/tether/contact_edge.hpp"
+
+namespace tava {
+namespace {
+
+// Per leg, against ground truth.
+struct LegRecord {
+  ErrorSummary cross_track;
+  ErrorSummary localization;
+  std::vector<Vec3> trajectory;
+  std::vector<Vec3> tether;  // at the leg's last tick
+};
+
+std::vector<Vec3> positions_of(const std::vector<PlannedWaypoint>& waypoints) {
+  std::vector<Vec3> positions;
+  positions.reserve(waypoints.size());
+  for (const PlannedWaypoint& waypoint : waypoints) positions.push_back(waypoint.position);
+  return positions;
+}
+
+std::vector<Vec3> contacts_of(const std::vector<PlannedWaypoint>& waypoints) {
+  std::vector<Vec3> contacts;
+  for (const PlannedWaypoint& waypoint : waypoints) {
+    for (std::size_t c = 1; c < waypoint.stack.size(); ++c) {
+      const Vec3& point = waypoint.stack[c].point;
+      const bool known = std::any_of(contacts.begin(), contacts.end(),
+                                     [&](const Vec3& other) { return other.isApprox(point); });
+      if (!known) contacts.push_back(point);
+    }
+  }
+  return contacts;
+}
+
+nlohmann::json leg_json(const MissionLegReport& leg, const LegRecord& record) {
+  return {{"kind", leg.kind},
+          {"task", leg.task},
+          {"planned", leg.planned},
+          {"reason", leg.reason},
+          {"outcome", leg.planned ? to_string(leg.execution.outcome) : "not_planned"},
+          {"waypoints", leg.route.waypoints.size()},
+          {"waypoints_reached", leg.execution.waypoints_reached},
+          {"max_contacts",
+           leg.route.waypoints.empty()
+               ? 0U
+               : std::max_element(leg.route.waypoints.begin(), leg.route.waypoints.end(),
+                                  [](const auto& a, const auto& b) {
+                                    return a.contact_count() < b.contact_count();
+                                  })
+                     ->contact_count()},
+          {"viewpoint", json_of(leg.route.viewpoint)},
+          {"risk", leg.route.risk},
+          {"reward", leg.route.reward},
+          {"utility", leg.route.utility},
+          {"start_time_s", leg.execution.start_time},
+          {"end_time_s", leg.execution.end_time},
+          {"holding_s", leg.execution.holding_time},
+          {"cross_track_error_m",
+           {{"mean", record.cross_track.mean()}, {"max", record.cross_track.max}}},
+          {"localization_error_m",
+           {{"mean", record.localization.mean()}, {"max", record.localization.max}}}};
+}
+
+MissionFigureInput figure_of(const LoadedMap& loaded, const InflatedMask& inflated,
+                             const MissionReport& report, const char* outcome,
+                             const std::vector<LegRecord>& records) {
+  MissionFigureInput figure;
+  figure.map = &loaded.map;
+  figure.inflated = &inflated;
+  figure.reel = loaded.scenario.ugv.reel_position();
+  figure.title = fmt::format("{}: mission {}", loaded.scenario.name, outcome);
+  for (std::size_t n = 0; n < report.legs.size(); ++n) {
+    const MissionLegReport& leg = report.legs[n];
+    if (!leg.planned) continue;
+    MissionLeg drawn;
+    drawn.label = leg.kind == "transit" ? leg.task : leg.kind;
+    drawn.waypoints = positions_of(leg.route.waypoints);
+    drawn.contacts = contacts_of(leg.route.waypoints);
+    if (n < records.size()) {
+      drawn.trajectory = records[n].trajectory;
+      drawn.tether = records[n].tether;
+    }
+    drawn.has_viewpoint = leg.kind == "transit";
+    drawn.viewpoint = leg.route.viewpoint;
+    drawn.task_point = leg.route.task_point;
+    drawn.task_name = leg.task;
+    figure.legs.push_back(std::move(drawn));
+  }
+  return figure;
+}
+
+}  // namespace
+
+MissionConfig mission_config_for(const PlanningSetup& setup, const FlightSettings& flight,
+                                 double view_hold) {
+  const LoadedMap& loaded = setup.loaded();
+  const Scenario& scenario = loaded.scenario;
+  MissionConfig config;
+  config.hover_point = setup.default_start();
+  config.max_tether_length = scenario.uav.max_tether_length;
+  config.view_hold_seconds = view_hold;
+  configure_executor(flight, loaded.map, config.executor);
+  config.executor.follower.contact_feedback.edge = [&loaded](const ContactPoint& contact) {
+    return contact_edge_in(loaded.map, contact);
+  };
+  const ScalarField& distance = setup.distance();
+  const double radius = scenario.uav.radius;
+  config.clearance_at = [&distance, radius](const Vec3& point) {
+    const std::optional<Index3> voxel = distance.geometry.voxel_containing(point);
+    if (!voxel) return std::numeric_limits<double>::infinity();  // outside: the rule above
+    return static_cast<double>(distance.at(*voxel)) - 0.5 * distance.geometry.resolution - radius;
+  };
+  return config;
+}
+
+AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings& settings) {
+  const auto clock = std::chrono::steady_clock::now();
+  const LoadedMap& loaded = setup.loaded();
+  const Scenario& scenario = loaded.scenario;
+  for (const std::string& task : settings.tasks) find_task_or_fail(scenario, task);
+  ScenarioPlanner planner(setup, settings.viewpoints);
+
+  const Vec3 reel = scenario.ugv.reel_position();
+  TetheredUavSim sim(loaded.map, reel, scenario.uav.body_radius, scenario.uav.max_tether_length,
+                     scenario.uav.rate_limits(),
+                     sim_config_for(scenario, settings.seed, settings.flight, true));
+  FaultInjectingVehicle vehicle(sim, settings.outages);
+  const MissionConfig config = mission_config_for(setup, settings.flight, settings.view_hold);
+  const double radius = scenario.uav.radius;
+
+  std::vector<LegRecord> records;
+  std::vector<std::vector<Vec3>> leg_paths;  // the polyline each leg's cross-track is against
+  MissionExecutive mission(vehicle.limits(), vehicle.telemetry_period(), config, settings.tasks);
+  ClearanceRecord clearance(scenario.uav);
+  FlightTrace trace(settings.flight.trace);
+  const auto fly_clock = std::chrono::steady_clock::now();
+  const MissionReport report =
+      fly_mission(vehicle, planner, mission,
+                  [&](std::size_t leg, const Telemetry& telemetry, const FollowerStatus& status) {
+                    trace.add(telemetry, status, sim);
+                    // Holds after a fault count; take-off and landing pass the platform by
+                    // design (the simulator does not count their touches either).
+                    if (sim.state() == FlightState::kFlying) {
+                      clearance.add(sim, sim.telemetry_period());
+                    }
+                    if (leg == kNoLeg) return;
+                    if (records.size() <= leg) records.resize(leg + 1);
+                    LegRecord& record = records[leg];
+                    const Vec3& truth = sim.true_position();
+                    record.trajectory.push_back(truth);
+                    record.tether = sim.tether_polyline();
+                    if (status.waypoint >= 1 && !status.finished) {
+                      record.localization.add((status.estimate - truth).norm());
+                    }
+                  });
+  const double fly_ms = milliseconds_since(fly_clock);
+  records.resize(report.legs.size());
+  // Cross-track error of each leg's true trajectory against its planned polyline.
+  for (std::size_t n = 0; n < report.legs.size(); ++n) {
+    const std::vector<Vec3> polyline = positions_of(report.legs[n].route.waypoints);
+    if (polyline.empty()) continue;
+    for (const Vec3& truth : records[n].trajectory) {
+      records[n].cross_track.add(cross_track_error(truth, polyline));
+    }
+  }
+
+  nlohmann::json legs = nlohmann::json::array();
+  for (std::size_t n = 0; n < report.legs.size(); ++n) {
+    legs.push_back(leg_json(report.legs[n], records[n]));
+  }
+  nlohmann::json log = nlohmann::json::array();
+  for (const MissionLogEntry& entry : report.log) {
+    log.push_back({{"time_s", entry.time}, {"what", entry.what}});
+  }
+  MissionSafety safety;
+  for (const SimEvent& event : sim.events()) {
+    if (event.kind == SimEvent::Kind::kCollision) safety.collisions.push_back(event.object);
+    if (event.kind == SimEvent::Kind::kForbiddenContact) {
+      safety.forbidden_contacts.push_back(event.object);
+    }
+  }
+  const char* outcome = reported_outcome(report.outcome, safety);
+  std::string reason = safety.reason();
+  if (!report.reason.empty()) reason += (reason.empty() ? "" : "; ") + report.reason;
+  nlohmann::json result = {
+      {"scenario", scenario.name},
+      {"tasks", settings.tasks},
+      {"seed", settings.seed},
+      {"primitive",
+       settings.flight.primitive == PrimitiveKind::kPosition ? "position" : "velocity"},
+      {"localization", localization_name(settings.flight.localization)},
+      {"wander_radius_m", settings.flight.wander_radius},
+      {"outcome", outcome},
+      {"mission_outcome", to_string(report.outcome)},
+      {"reason", reason},
+      {"landed", report.landed},
+      {"tasks_served", report.tasks_served},
+      {"legs", legs},
+      {"log", log},
+      {"collisions", safety.collisions.size()},
+      {"clearance", clearance.json()},
+      {"contacts",
+       {{"formed", count_events(sim, SimEvent::Kind::kContactFormed)},
+        {"released", count_events(sim, SimEvent::Kind::kContactReleased)},
+        {"forbidden", safety.forbidden_contacts.size()}}},
+      {"telemetry_samples_lost", vehicle.samples_lost()},
+      {"events", events_json(sim)},
+      {"plans", planner.plans()},
+      {"simulated_s", sim.time()},
+      {"timings_ms",
+       {{"load", loaded.load_ms},
+        {"build", loaded.build_ms},
+        {"fields", setup.fields_ms()},
+        {"mission", fly_ms},
+        {"total", loaded.load_ms + loaded.build_ms + milliseconds_since(clock)}}},
+  };
+  AssistResult out;
+  if (settings.figure) {
+    out.figure =
+        render_mission_figure(figure_of(loaded, setup.inflated(), report, outcome, records));
+  }
+  out.summary = fmt::format(
+      "mission {}{}: {} of {} tasks served, {} legs, {} collisions, {} forbidden contacts, "
+      "{:.1f} s inside the {:.2f} m flight tolerance, landed: {}; {:.0f} s flown in {:.0f} ms",
+      outcome, safety.unsafe() ? fmt::format(" (executive: {})", to_string(report.outcome)) : "",
+      report.tasks_served.size(), settings.tasks.size(), report.legs.size(),
+      safety.collisions.size(), safety.forbidden_contacts.size(), clearance.below_tolerance_s(),
+      radius, report.landed ? "yes" : "no", sim.time(), milliseconds_since(clock));
+  out.reason = reason;
+  out.report = std::move(result);
+  // Unsafe is the worst: the flight touched what it must not. A task without a safe plan is
+  // "no feasible answer"; a fault the mission handled is neither.
+  if (safety.unsafe()) {
+    out.exit_code = ExitCode::kUnsafe;
+  } else if (report.outcome == MissionOutcome::kPartial) {
+    out.exit_code = ExitCode::kInfeasible;
+  }
+  return out;
+}
+
+}  // namespace tava
