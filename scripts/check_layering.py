@@ -24,9 +24,11 @@ ALLOWED = {
     "assist": {"core", "io", "map", "viewpoint", "tether", "risk", "plan", "vehicle"},
     "scenario": {"core", "io", "map", "render", "viewpoint", "tether", "risk", "plan", "vehicle",
                  "sim", "assist"},
+    # The live system: clock, control loop, planning worker, bus.
+    "runtime": {"core", "map", "tether", "vehicle", "assist"},
     # The composition root: what every front end (CLI, server, tests) wires the same way.
     "session": {"core", "io", "map", "render", "viewpoint", "tether", "risk", "plan", "vehicle",
-                "sim", "assist", "scenario"},
+                "sim", "assist", "scenario", "runtime"},
 }
 ALGORITHM_MODULES = {"core", "map", "viewpoint", "tether", "risk", "plan"}
 TRANSPORT_HEADERS = re.compile(r"#include\s*[<\"](nlohmann/|yaml-cpp/|boost/asio|boost/beast|CLI/)")

@@ -30,6 +30,8 @@ struct AssistOptions {
   std::string figure;
   std::uint64_t seed = 1;
   double view_hold = MissionConfig{}.view_hold_seconds;
+  double speed = 0.0;     // 0: simulated time, as fast as it runs
+  double duration = 0.0;  // 0: until the mission ends
   FlightSettings flight;  // localization, hover wander, tensions, plausibility margin
 };
 
@@ -88,6 +90,8 @@ int run_assist(const AssistOptions& options) {
   settings.view_hold = options.view_hold;
   settings.flight = options.flight;
   settings.figure = !options.figure.empty();
+  settings.speed = options.speed;
+  settings.max_duration = options.duration;
   for (const std::string& task : options.tasks) find_task_or_fail(loaded.scenario, task);
   const PlanningSetup setup(loaded);
   AssistResult result = fly_assist_mission(setup, settings);
@@ -122,6 +126,16 @@ void add_assist(CLI::App& app, CommandList& commands) {
       ->add_option("--hold", options->view_hold,
                    "seconds at each viewpoint with the camera on the task")
       ->check(CLI::Range(0.0, 3600.0));
+  command
+      ->add_option("--speed", options->speed,
+                   "fly on the wall clock at this speed-up (1: real time), planning on its own "
+                   "thread while the UAV holds; default: simulated time, as fast as it runs")
+      ->check(CLI::Range(0.01, 1000.0));
+  command
+      ->add_option("--duration", options->duration,
+                   "stop after this many seconds of the clock, the UAV holding (outcome "
+                   "'stopped')")
+      ->check(CLI::Range(0.0, 1e6));
   command->add_option("--fault", options->faults,
                       "inject a fault: lost-telemetry@START:DURATION (seconds; repeatable)");
   add_flight_options(*command, options->flight);

@@ -41,6 +41,33 @@ std::string room(double tether_length = 8.0) {
          study + "/viewpoints.csv\n  trials: " + study + "/trials.csv\n";
 }
 
+// On the wall clock (here 50 times real time) the same mission flies with plans on their own
+// thread; the report says how late the ticks ran. --duration stops it with the UAV holding.
+TEST_F(CliTest, AssistFliesOnTheWallClockAndStopsAtItsDuration) {
+  const std::string scenario = write("room.yaml", room()).string();
+  CommandResult result = tava("assist --scenario " + scenario +
+                              " --task inspect --viewpoint inspect=2.0,1.0,1.2 --hold 1 --speed 50");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  nlohmann::json json = nlohmann::json::parse(result.out);
+  EXPECT_EQ(json["outcome"], "completed") << json["reason"];
+  EXPECT_EQ(json["loop"]["clock"], "wall");
+  EXPECT_EQ(json["loop"]["plans"], 1);
+  EXPECT_GT(json["loop"]["ticks"].get<int>(), 100);
+  EXPECT_GE(json["loop"]["lateness_ms"]["max"].get<double>(),
+            json["loop"]["lateness_ms"]["p99"].get<double>());
+
+  result = tava("assist --scenario " + scenario +
+                " --task inspect --viewpoint inspect=2.0,1.0,1.2 --duration 6");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  json = nlohmann::json::parse(result.out);
+  EXPECT_EQ(json["outcome"], "stopped");
+  EXPECT_EQ(json["mission_outcome"], "under_way");
+  EXPECT_FALSE(json["landed"].get<bool>());
+  EXPECT_NEAR(json["simulated_s"].get<double>(), 6.0, 1e-6);
+  EXPECT_EQ(json["loop"]["clock"], "simulated");
+  EXPECT_NE(json["reason"].get<std::string>().find("duration"), std::string::npos);
+}
+
 TEST_F(CliTest, AssistServesATaskSequenceThenReturnsAndLands) {
   const std::string scenario = write("room.yaml", room()).string();
   const std::string figure = (work_ / "mission.svg").string();

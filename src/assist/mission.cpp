@@ -79,11 +79,12 @@ const char* fly_back_kind(bool retrace) { return retrace ? "retrace" : "return";
 
 }  // namespace
 
-PlanAnswer answer(MissionPlanner& planner, const PlanRequest& request) {
+PlanAnswer answer(MissionPlanner& planner, const PlanRequest& request,
+                  const std::atomic<bool>& stop) {
   PlanAnswer out;
   out.id = request.id;
   try {
-    out.route = planner.plan_to(request.task, request.from);
+    out.route = planner.plan_to(request.task, request.from, stop);
   } catch (const InfeasibleError& error) {
     out.reason = error.what();
   }

@@ -201,6 +201,11 @@ RiskField RiskSearch::run(const VoxelMap& map, const InflatedMask& free, const V
         stopping = true;
         stop_key = top.cost;
       }
+      // Asked to stop from another thread: end now, the voxels not settled unreachable.
+      if (config.stop != nullptr && config.stop->load(std::memory_order_relaxed)) {
+        stopping = true;
+        break;
+      }
     }
     ++field.expanded_;
     const std::uint32_t node = top.payload;  // field.anchor_[slot], without the memory access

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -299,6 +300,43 @@ TEST(RiskSearch, TowardAGoalSettlesFewerVoxelsWithTheSameRisks) {
     if (toward.reached_voxel_count() < full.reached_voxel_count()) ++settled_fewer;
   }
   EXPECT_GE(settled_fewer, 16U);
+}
+
+// The stop flag another thread sets ends the search at the next voxel settled; what was settled
+// keeps the full field's risk, the rest is unreachable.
+TEST(RiskSearch, AStopFlagEndsTheSearchAtTheNextSettledVoxel) {
+  auto rng = make_rng(43);
+  TinyWorld world = random_world(Index3(7, 6, 3), 12, rng);
+  world.map.set(std::size_t{0}, kFreeSpace);
+  world.free.blocked[0] = 0;
+  const GridGeometry& geometry = world.map.geometry();
+  const TestCosts costs(random_locale(geometry.voxel_count(), rng), 0.01, 0.03);
+  const Vec3 start = geometry.center(Index3::Zero());
+  const RiskField full = compute_risk_field(world.map, world.free, start, start, costs);
+  ASSERT_GT(full.reached_voxel_count(), 20U);
+  std::atomic<bool> stop{false};
+  std::size_t settled = 0;
+  RiskSearchConfig config;
+  config.stop = &stop;
+  config.on_settled = [&](std::size_t, double) {
+    if (++settled == 10) stop = true;  // as if the operator's deadline passed now
+    return true;
+  };
+  const RiskField stopped = compute_risk_field(world.map, world.free, start, start, costs, config);
+  EXPECT_EQ(stopped.reached_voxel_count(), 10U);
+  std::size_t with_risk = 0;
+  for (std::size_t index = 0; index < geometry.voxel_count(); ++index) {
+    const Index3 voxel = geometry.voxel_of_index(index);
+    if (const std::optional<double> risk = stopped.risk_at(voxel)) {
+      ++with_risk;
+      EXPECT_EQ(*risk, *full.risk_at(voxel)) << index;
+    }
+  }
+  EXPECT_EQ(with_risk, 10U);
+  stop = true;  // set before it starts: nothing beyond the start
+  EXPECT_EQ(compute_risk_field(world.map, world.free, start, start, costs, config)
+                .reached_voxel_count(),
+            1U);
 }
 
 TEST(RiskSearch, StoppedSearchReportsOnlySettledVoxels) {

@@ -6,12 +6,13 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 
 #include "tava/assist/flight_metrics.hpp"
-#include "tava/assist/stepped_flight.hpp"
 #include "tava/core/stopwatch.hpp"
 #include "tava/render/mission_figure.hpp"
+#include "tava/runtime/control_loop.hpp"
 #include "tava/session/plan_report.hpp"
 #include "tava/session/scenario_planner.hpp"
 #include "tava/session/task_views.hpp"
@@ -145,31 +146,55 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
   const double radius = scenario.uav.radius;
 
   std::vector<LegRecord> records;
-  std::vector<std::vector<Vec3>> leg_paths;  // the polyline each leg's cross-track is against
   MissionExecutive mission(vehicle.limits(), vehicle.telemetry_period(), config, settings.tasks);
   ClearanceRecord clearance(scenario.uav);
   FlightTrace trace(settings.flight.trace);
   const auto fly_clock = std::chrono::steady_clock::now();
-  const MissionReport report =
-      fly_mission(vehicle, planner, mission,
-                  [&](std::size_t leg, const Telemetry& telemetry, const FollowerStatus& status) {
-                    trace.add(telemetry, status, sim);
-                    // Holds after a fault count; take-off and landing pass the platform by
-                    // design (the simulator does not count their touches either).
-                    if (sim.state() == FlightState::kFlying) {
-                      clearance.add(sim, sim.telemetry_period());
-                    }
-                    if (leg == kNoLeg) return;
-                    if (records.size() <= leg) records.resize(leg + 1);
-                    LegRecord& record = records[leg];
-                    const Vec3& truth = sim.true_position();
-                    record.trajectory.push_back(truth);
-                    record.tether = sim.tether_polyline();
-                    if (status.waypoint >= 1 && !status.finished) {
-                      record.localization.add((status.estimate - truth).norm());
-                    }
-                  });
+  const auto observe = [&](std::size_t leg, const Telemetry& telemetry,
+                           const FollowerStatus& status) {
+    trace.add(telemetry, status, sim);
+    // Holds after a fault count; take-off and landing pass the platform by
+    // design (the simulator does not count their touches either).
+    if (sim.state() == FlightState::kFlying) {
+      clearance.add(sim, sim.telemetry_period());
+    }
+    if (leg == kNoLeg) return;
+    if (records.size() <= leg) records.resize(leg + 1);
+    LegRecord& record = records[leg];
+    const Vec3& truth = sim.true_position();
+    record.trajectory.push_back(truth);
+    record.tether = sim.tether_polyline();
+    if (status.waypoint >= 1 && !status.finished) {
+      record.localization.add((status.estimate - truth).norm());
+    }
+  };
+  // The live loop: plans on their own thread; in simulated time the clock waits for them.
+  std::unique_ptr<Clock> loop_clock;
+  if (settings.speed > 0.0) {
+    loop_clock = std::make_unique<WallClock>(settings.speed);
+  } else {
+    loop_clock = std::make_unique<SimulatedClock>();
+  }
+  ControlLoopConfig loop_config;
+  loop_config.period = vehicle.telemetry_period();
+  loop_config.max_duration = settings.max_duration;
+  LoopTiming timing;
+  {
+    PlanningWorker worker(planner);
+    ControlLoop loop(*loop_clock, vehicle, worker, loop_config);
+    timing = loop.run(
+        mission,
+        [&vehicle] {
+          vehicle.advance();
+          return vehicle.time();
+        },
+        observe);
+  }  // the worker has stopped: the planner's plans may be read
+  const MissionReport& report = mission.report();
   const double fly_ms = milliseconds_since(fly_clock);
+  const auto wall_ms = [&settings](double clock_seconds) {
+    return settings.speed > 0.0 ? 1e3 * clock_seconds / settings.speed : 0.0;
+  };
   records.resize(report.legs.size());
   // Cross-track error of each leg's true trajectory against its planned polyline.
   for (std::size_t n = 0; n < report.legs.size(); ++n) {
@@ -195,8 +220,15 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
       safety.forbidden_contacts.push_back(event.object);
     }
   }
-  const char* outcome = reported_outcome(report.outcome, safety);
+  // A run its duration ended is neither completed nor failed: the vehicle holds where it is.
+  const char* outcome = timing.stopped_at_duration && !safety.unsafe()
+                            ? "stopped"
+                            : reported_outcome(report.outcome, safety);
   std::string reason = safety.reason();
+  if (timing.stopped_at_duration) {
+    reason += fmt::format("{}the run ended at its duration ({:.1f} s), the vehicle holding",
+                          reason.empty() ? "" : "; ", settings.max_duration);
+  }
   if (!report.reason.empty()) reason += (reason.empty() ? "" : "; ") + report.reason;
   nlohmann::json result = {
       {"scenario", scenario.name},
@@ -207,7 +239,7 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
       {"localization", localization_name(settings.flight.localization)},
       {"wander_radius_m", settings.flight.wander_radius},
       {"outcome", outcome},
-      {"mission_outcome", to_string(report.outcome)},
+      {"mission_outcome", mission.finished() ? to_string(report.outcome) : "under_way"},
       {"reason", reason},
       {"landed", report.landed},
       {"tasks_served", report.tasks_served},
@@ -223,6 +255,17 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
       {"events", events_json(sim)},
       {"plans", planner.plans()},
       {"simulated_s", sim.time()},
+      {"loop",
+       {{"clock", settings.speed > 0.0 ? "wall" : "simulated"},
+        {"speed", settings.speed},
+        {"ticks", timing.ticks},
+        {"plans", timing.plans},
+        {"plans_cancelled", timing.plans_cancelled},
+        // Wall milliseconds (the clock's seconds are `speed` times longer).
+        {"lateness_ms",
+         {{"p50", wall_ms(timing.lateness_p50)},
+          {"p99", wall_ms(timing.lateness_p99)},
+          {"max", wall_ms(timing.lateness_max)}}}}},
       {"timings_ms",
        {{"load", loaded.load_ms},
         {"build", loaded.build_ms},
@@ -248,7 +291,7 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
   // "no feasible answer"; a fault the mission handled is neither.
   if (safety.unsafe()) {
     out.exit_code = ExitCode::kUnsafe;
-  } else if (report.outcome == MissionOutcome::kPartial) {
+  } else if (mission.finished() && report.outcome == MissionOutcome::kPartial) {
     out.exit_code = ExitCode::kInfeasible;
   }
   return out;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "tava/core/error.hpp"
 #include "tava/session/plan_report.hpp"
 #include "tava/session/task_views.hpp"
 
@@ -17,10 +18,21 @@ ScenarioPlanner::ScenarioPlanner(const PlanningSetup& setup,
   }
 }
 
-MissionRoute ScenarioPlanner::plan_to(const std::string& task_name, const Vec3& from) {
+MissionRoute ScenarioPlanner::plan_to(const std::string& task_name, const Vec3& from,
+                                      const std::atomic<bool>& stop) {
   const TaskSpec& task = find_task_or_fail(setup_.loaded().scenario, task_name);
   const TaskViews& views = views_of(task);
-  const TaskPlan plan = setup_.plan(from, views, TaskPlannerConfig{});
+  TaskPlannerConfig config;
+  config.search.stop = &stop;
+  const auto stopped = [] { return InfeasibleError("planning stopped before it finished"); };
+  TaskPlan plan;
+  try {
+    plan = setup_.plan(from, views, config);
+  } catch (const InfeasibleError&) {
+    if (stop.load()) throw stopped();  // what a cut-short search found is not the answer
+    throw;
+  }
+  if (stop.load()) throw stopped();
   plans_.push_back(plan_json(setup_.loaded(), setup_, task, from, views, plan));
   MissionRoute route;
   route.waypoints = plan.contacts.waypoints;

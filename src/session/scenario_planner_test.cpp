@@ -17,7 +17,7 @@ TEST(ScenarioPlanner, PlansFromTheGivenStartToAManualViewpointAndKeepsThePlan) {
   const Vec3 viewpoint(3.35, 1.95, 1.05);  // the paper's pass-gap view
   ScenarioPlanner planner(indoor(), {{"pass-gap", viewpoint}});
   const Vec3 start = indoor().default_start();
-  const MissionRoute route = planner.plan_to("pass-gap", start);
+  const MissionRoute route = planner.plan_to("pass-gap", start, kPlanToTheEnd);
   ASSERT_FALSE(route.waypoints.empty());
   // The route runs from the start's voxel to the voxel of the viewpoint asked for.
   const double resolution = indoor().loaded().map.geometry().resolution;
@@ -46,8 +46,20 @@ TEST(ScenarioPlanner, RefusesBadManualViewpointsBeforeAnythingFlies) {
 
 TEST(ScenarioPlanner, AnUnknownTaskIsBadInput) {
   ScenarioPlanner planner(indoor());
-  EXPECT_THROW(planner.plan_to("no-such-task", indoor().default_start()), InputError);
+  EXPECT_THROW(planner.plan_to("no-such-task", indoor().default_start(), kPlanToTheEnd), InputError);
   EXPECT_TRUE(planner.plans().empty());
+}
+
+TEST(ScenarioPlanner, AStoppedPlanEndsAtOnceWithoutARoute) {
+  ScenarioPlanner planner(indoor());
+  const std::atomic<bool> stop{true};
+  try {
+    planner.plan_to("grasp-sensor", indoor().default_start(), stop);
+    FAIL() << "a stopped plan gave a route";
+  } catch (const InfeasibleError& error) {
+    EXPECT_NE(std::string(error.what()).find("planning stopped"), std::string::npos)
+        << error.what();
+  }
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 // meanwhile. It never sees the vehicle, the simulator or a scenario file.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -35,8 +36,11 @@ class MissionPlanner {
  public:
   virtual ~MissionPlanner() = default;
   // The route to the best viewpoint of `task` from `from`, where the tether runs straight from
-  // the reel. Throws InfeasibleError with the reason when there is no safe one.
-  virtual MissionRoute plan_to(const std::string& task, const Vec3& from) = 0;
+  // the reel. Throws InfeasibleError with the reason when there is no safe one. `stop` may be
+  // set from another thread to ask it to return soon; what it returns or throws then is
+  // dropped.
+  virtual MissionRoute plan_to(const std::string& task, const Vec3& from,
+                               const std::atomic<bool>& stop) = 0;
 };
 
 struct MissionConfig {
@@ -75,8 +79,12 @@ struct PlanAnswer {
   std::string reason;  // when there is no route
 };
 
+// A stop flag that is never set: plan to the end.
+inline const std::atomic<bool> kPlanToTheEnd{false};
+
 // Answers `request` with `planner` (its InfeasibleError becomes the reason).
-PlanAnswer answer(MissionPlanner& planner, const PlanRequest& request);
+PlanAnswer answer(MissionPlanner& planner, const PlanRequest& request,
+                  const std::atomic<bool>& stop = kPlanToTheEnd);
 
 enum class MissionOutcome {
   kCompleted,        // every task served, returned and landed

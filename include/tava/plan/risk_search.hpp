@@ -12,6 +12,7 @@
 // re-planning a back-tracked path. Line-of-sight answers from each anchor are cached.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -65,6 +66,10 @@ struct RiskSearchConfig {
   // With on_settled stopping at the goal it settles far fewer voxels than the full field.
   // Empty: plain Dijkstra.
   std::optional<Index3> goal;
+  // Set from another thread, it ends the search at the next voxel settled: the field then holds
+  // the voxels settled so far, the others unreachable (a plan made from it is not the full
+  // field's; plan_task's caller drops it). Null: never stopped.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // A state on a path out of the field, with the tether it has there.

@@ -1,7 +1,8 @@
 // The autonomous mission in the simulator, composed as every front end composes it: the
 // scenario's planner (ScenarioPlanner), the simulator behind a fault-injecting link, the
-// executor and mission configured from the scenario, flown in simulated time, and the report
-// against the simulator's ground truth (docs/formats.md, "tava assist").
+// executor and mission configured from the scenario, flown by the live control loop (plans on
+// their own thread), and the report against the simulator's ground truth (docs/formats.md,
+// "tava assist").
 #pragma once
 
 #include <cstdint>
@@ -27,6 +28,11 @@ struct AssistSettings {
   double view_hold = MissionConfig{}.view_hold_seconds;  // seconds on each task
   FlightSettings flight;  // primitive, localization, wander, tensions, trace
   bool figure = false;    // draw the mission figure
+  // The loop's clock: 0, simulated time, as fast as it runs (the clock waits for each plan, so
+  // a seed gives the same flight); above 0, the wall clock at this speed-up (1: real time),
+  // planning while the vehicle holds.
+  double speed = 0.0;
+  double max_duration = 0.0;  // seconds of the clock after which the run stops; 0: none
 };
 
 struct AssistResult {

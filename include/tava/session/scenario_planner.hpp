@@ -21,8 +21,10 @@ class ScenarioPlanner final : public MissionPlanner {
                            const std::map<std::string, Vec3>& manual = {});
 
   // plan_task from `from` over the task's views; InfeasibleError when there is no safe route.
-  // One plan at a time (it caches views and keeps the plans' JSON).
-  MissionRoute plan_to(const std::string& task_name, const Vec3& from) override;
+  // `stop` ends the search at its next settled voxel (InfeasibleError "planning stopped"). One
+  // plan at a time (it caches views and keeps the plans' JSON).
+  MissionRoute plan_to(const std::string& task_name, const Vec3& from,
+                       const std::atomic<bool>& stop) override;
 
   // Every plan made so far (docs/formats.md, "tava plan"), in order.
   const nlohmann::json& plans() const { return plans_; }

@@ -1,0 +1,83 @@
+// The live loop: a fixed-rate control tick on a Clock that steps the mission, sends what it
+// answers to the vehicle, publishes each tick on the bus, and hands plan requests to a
+// PlanningWorker, so that planning never delays a tick (in simulated time the clock waits for
+// the worker instead, and a seed gives the same flight).
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "tava/assist/mission.hpp"
+#include "tava/runtime/bus.hpp"
+#include "tava/runtime/clock.hpp"
+#include "tava/runtime/planning_worker.hpp"
+#include "tava/vehicle/tethered_vehicle.hpp"
+
+namespace tava {
+
+struct ControlLoopConfig {
+  double period = 0.05;       // seconds between ticks: 20 Hz, the follower's rate
+  double max_duration = 0.0;  // stop (zero rates sent) after this many seconds; 0: no limit
+};
+
+// One control tick, as published.
+struct ControlTick {
+  double time = 0.0;                   // the mission's clock
+  std::optional<Telemetry> telemetry;  // the newest sample it saw
+  VehicleCommand command;              // what was sent
+  FlightRequest request = FlightRequest::kNone;
+  std::size_t leg = kNoLeg;
+  FollowerStatus status;
+  double lateness = 0.0;  // seconds the tick started after its due time
+};
+
+// A line of the mission's log, as published.
+struct MissionLogLine {
+  double time = 0.0;
+  std::string what;
+};
+
+// What the loop publishes.
+struct LiveBus {
+  Topic<ControlTick> ticks;
+  Topic<MissionLogLine> log;
+};
+
+// How late ticks started, seconds.
+struct LoopTiming {
+  std::size_t ticks = 0;
+  double lateness_p50 = 0.0;
+  double lateness_p99 = 0.0;
+  double lateness_max = 0.0;
+  std::size_t plans = 0;             // plan requests handed to the worker
+  std::size_t plans_cancelled = 0;   // given up by the mission (past its deadline)
+  bool stopped_at_duration = false;  // max_duration ended it, not the mission
+};
+
+class ControlLoop {
+ public:
+  // Each must outlive the loop.
+  ControlLoop(Clock& clock, TetheredVehicle& vehicle, PlanningWorker& worker,
+              const ControlLoopConfig& config, LiveBus* bus = nullptr);
+
+  // Runs `mission` until it ends or max_duration passes. `step_world` is called first in each
+  // tick and returns the world's time, which the mission then runs on (the simulator steps one
+  // telemetry period); empty (hardware): the clock's time. `observer` sees every tick.
+  LoopTiming run(MissionExecutive& mission, const std::function<double()>& step_world = {},
+                 const MissionObserver& observer = {});
+
+ private:
+  // Hands the mission's request to the worker, takes its answer, cancels a plan given up.
+  void exchange_plans(MissionExecutive& mission, LoopTiming& timing);
+
+  Clock& clock_;
+  TetheredVehicle& vehicle_;
+  PlanningWorker& worker_;
+  ControlLoopConfig config_;
+  LiveBus* bus_;
+  std::optional<std::uint64_t> submitted_;  // the request the worker has
+};
+
+}  // namespace tava

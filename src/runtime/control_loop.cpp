@@ -1,0 +1,89 @@
+#include "tava/runtime/control_loop.hpp"
+
+#include <algorithm>
+#include <utility>
+#include <vector>
+
+namespace tava {
+
+namespace {
+
+// The value below which `fraction` of `sorted` lies (nearest rank).
+double quantile(const std::vector<double>& sorted, double fraction) {
+  if (sorted.empty()) return 0.0;
+  const auto rank = static_cast<std::size_t>(fraction * static_cast<double>(sorted.size() - 1));
+  return sorted[rank];
+}
+
+}  // namespace
+
+ControlLoop::ControlLoop(Clock& clock, TetheredVehicle& vehicle, PlanningWorker& worker,
+                         const ControlLoopConfig& config, LiveBus* bus)
+    : clock_(clock), vehicle_(vehicle), worker_(worker), config_(config), bus_(bus) {}
+
+void ControlLoop::exchange_plans(MissionExecutive& mission, LoopTiming& timing) {
+  while (true) {
+    if (std::optional<PlanAnswer> answer = worker_.take_answer()) {
+      submitted_.reset();
+      mission.plan_done(std::move(*answer));  // one the mission gave up is ignored there
+    }
+    const std::optional<PlanRequest>& request = mission.plan_request();
+    if (submitted_ && (!request || request->id != *submitted_)) {
+      // The mission gave this plan up (its deadline passed): stop the search.
+      worker_.cancel();
+      submitted_.reset();
+      ++timing.plans_cancelled;
+    }
+    if (request && !submitted_ && worker_.submit(*request)) {
+      submitted_ = request->id;
+      ++timing.plans;
+    }
+    if (!clock_.simulated() || !submitted_) return;
+    worker_.wait();  // simulated time stands still while the worker plans
+  }
+}
+
+LoopTiming ControlLoop::run(MissionExecutive& mission, const std::function<double()>& step_world,
+                            const MissionObserver& observer) {
+  LoopTiming timing;
+  std::vector<double> lateness;
+  std::size_t logged = 0;
+  const double start = clock_.now();
+  for (std::size_t k = 1; !mission.finished(); ++k) {
+    const double due = start + static_cast<double>(k) * config_.period;
+    if (config_.max_duration > 0.0 && due - start > config_.max_duration) {
+      vehicle_.send(VehicleCommand{});  // the run ends; the vehicle holds
+      timing.stopped_at_duration = true;
+      break;
+    }
+    clock_.sleep_until(due);
+    ControlTick published;
+    published.lateness = std::max(0.0, clock_.now() - due);
+    lateness.push_back(published.lateness);
+    published.time = step_world ? step_world() : clock_.now();
+    published.telemetry = vehicle_.latest_telemetry();
+    const MissionTick tick = mission.step(published.time, published.telemetry);
+    apply(tick.command, tick.request, vehicle_);
+    if (observer && published.telemetry) observer(tick.leg, *published.telemetry, tick.status);
+    if (bus_ != nullptr) {
+      published.command = tick.command;
+      published.request = tick.request;
+      published.leg = tick.leg;
+      published.status = tick.status;
+      bus_->ticks.publish(published);
+      for (; logged < mission.report().log.size(); ++logged) {
+        const MissionLogEntry& entry = mission.report().log[logged];
+        bus_->log.publish(MissionLogLine{entry.time, entry.what});
+      }
+    }
+    exchange_plans(mission, timing);
+  }
+  std::sort(lateness.begin(), lateness.end());
+  timing.ticks = lateness.size();
+  timing.lateness_p50 = quantile(lateness, 0.5);
+  timing.lateness_p99 = quantile(lateness, 0.99);
+  timing.lateness_max = lateness.empty() ? 0.0 : lateness.back();
+  return timing;
+}
+
+}  // namespace tava
