@@ -45,8 +45,9 @@ std::string room(double tether_length = 8.0) {
 // thread; the report says how late the ticks ran. --duration stops it with the UAV holding.
 TEST_F(CliTest, AssistFliesOnTheWallClockAndStopsAtItsDuration) {
   const std::string scenario = write("room.yaml", room()).string();
-  CommandResult result = tava("assist --scenario " + scenario +
-                              " --task inspect --viewpoint inspect=2.0,1.0,1.2 --hold 1 --speed 50");
+  CommandResult result =
+      tava("assist --scenario " + scenario +
+           " --task inspect --viewpoint inspect=2.0,1.0,1.2 --hold 1 --speed 50");
   ASSERT_EQ(result.exit_code, 0) << result.err;
   nlohmann::json json = nlohmann::json::parse(result.out);
   EXPECT_EQ(json["outcome"], "completed") << json["reason"];

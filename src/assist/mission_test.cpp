@@ -16,8 +16,8 @@
 namespace tava {
 namespace {
 
-using test_support::Flight;
 using test_support::FixedRoutes;
+using test_support::Flight;
 using test_support::kReel;
 
 // Flies `tasks` in simulated time.

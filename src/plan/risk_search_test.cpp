@@ -334,9 +334,9 @@ TEST(RiskSearch, AStopFlagEndsTheSearchAtTheNextSettledVoxel) {
   }
   EXPECT_EQ(with_risk, 10U);
   stop = true;  // set before it starts: nothing beyond the start
-  EXPECT_EQ(compute_risk_field(world.map, world.free, start, start, costs, config)
-                .reached_voxel_count(),
-            1U);
+  EXPECT_EQ(
+      compute_risk_field(world.map, world.free, start, start, costs, config).reached_voxel_count(),
+      1U);
 }
 
 TEST(RiskSearch, StoppedSearchReportsOnlySettledVoxels) {

@@ -46,7 +46,8 @@ TEST(ScenarioPlanner, RefusesBadManualViewpointsBeforeAnythingFlies) {
 
 TEST(ScenarioPlanner, AnUnknownTaskIsBadInput) {
   ScenarioPlanner planner(indoor());
-  EXPECT_THROW(planner.plan_to("no-such-task", indoor().default_start(), kPlanToTheEnd), InputError);
+  EXPECT_THROW(planner.plan_to("no-such-task", indoor().default_start(), kPlanToTheEnd),
+               InputError);
   EXPECT_TRUE(planner.plans().empty());
 }
 

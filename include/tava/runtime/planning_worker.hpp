@@ -41,14 +41,14 @@ class PlanningWorker {
   MissionPlanner& planner_;
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
-  std::optional<PlanRequest> job_;      // taken by the thread
-  std::optional<PlanAnswer> answer_;    // left for take_answer
-  bool working_ = false;                // the thread is inside plan_to
-  bool cancelled_ = false;              // drop the answer of the plan under way
-  std::atomic<bool> stop_{false};       // the planner's stop flag for the plan under way
+  std::optional<PlanRequest> job_;    // taken by the thread
+  std::optional<PlanAnswer> answer_;  // left for take_answer
+  bool working_ = false;              // the thread is inside plan_to
+  bool cancelled_ = false;            // drop the answer of the plan under way
+  std::atomic<bool> stop_{false};     // the planner's stop flag for the plan under way
   bool stopping_ = false;
   std::optional<std::uint64_t> current_;  // the id of the request inside plan_to
-  std::thread thread_;  // last: it starts once the state above exists
+  std::thread thread_;                    // last: it starts once the state above exists
 };
 
 }  // namespace tava
