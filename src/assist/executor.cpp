@@ -17,6 +17,8 @@ const char* to_string(ExecutionOutcome outcome) {
       return "timed_out";
     case ExecutionOutcome::kNotFlying:
       return "not_flying";
+    case ExecutionOutcome::kInterrupted:
+      return "interrupted";
   }
   return "unknown";
 }
@@ -126,6 +128,13 @@ ExecutorTick Executor::step(double now, const std::optional<Telemetry>& telemetr
       return step_hold(now, input);
   }
   return ExecutorTick{};
+}
+
+std::optional<ExecutionResult> Executor::interrupt(double now) {
+  if (activity_ == Activity::kNone) return std::nullopt;
+  if (!started_) result_.start_time = now;
+  ExecutorTick ended = end(ExecutionOutcome::kInterrupted, "stopped by the operator", now, {});
+  return std::move(ended.result);
 }
 
 ExecutorTick Executor::end(ExecutionOutcome outcome, std::string reason, double now,

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "tava/core/error.hpp"
@@ -24,6 +25,30 @@ const char* to_string(MissionOutcome outcome) {
       return "landed_in_place";
     case MissionOutcome::kNotFlying:
       return "not_flying";
+    case MissionOutcome::kReturnedOnCommand:
+      return "returned_on_command";
+    case MissionOutcome::kMotorsStopped:
+      return "motors_stopped";
+  }
+  return "unknown";
+}
+
+const char* to_string(OperatorCommandKind kind) {
+  switch (kind) {
+    case OperatorCommandKind::kHold:
+      return "hold";
+    case OperatorCommandKind::kGo:
+      return "go";
+    case OperatorCommandKind::kReturn:
+      return "return";
+    case OperatorCommandKind::kLand:
+      return "land";
+    case OperatorCommandKind::kEmergencyStop:
+      return "emergency_stop";
+    case OperatorCommandKind::kClearEmergencyStop:
+      return "clear_emergency_stop";
+    case OperatorCommandKind::kMotorStop:
+      return "motor_stop";
   }
   return "unknown";
 }
@@ -103,6 +128,12 @@ MissionExecutive::MissionExecutive(const RateLimits& limits, double control_peri
 
 MissionTick MissionExecutive::step(double now, const std::optional<Telemetry>& telemetry) {
   now_ = now;
+  if (pending_request_ != FlightRequest::kNone) {
+    MissionTick tick;  // zero rates with it
+    tick.request = pending_request_;
+    pending_request_ = FlightRequest::kNone;
+    return tick;
+  }
   if (phase_ == Phase::kStart) {
     log(now, "take-off");
     phase_ = Phase::kTakingOff;
@@ -119,8 +150,173 @@ MissionTick MissionExecutive::step(double now, const std::optional<Telemetry>& t
   tick.request = executed.request;
   tick.status = executed.status;
   tick.leg = leg_ ? report_.legs.size() : kNoLeg;
+  if (leg_) contacts_ = executed.status.contact_count;
   if (executed.result) on_done(*executed.result);
   return tick;
+}
+
+bool MissionExecutive::airborne() const {
+  switch (phase_) {
+    case Phase::kPlanning:
+    case Phase::kTransit:
+    case Phase::kRetrace:
+    case Phase::kReturn:
+    case Phase::kFaultHold:
+    case Phase::kOperatorHold:
+    case Phase::kEmergencyStop:
+      return true;
+    case Phase::kStart:
+    case Phase::kTakingOff:
+    case Phase::kLanding:
+    case Phase::kDone:
+      return false;
+  }
+  return false;
+}
+
+void MissionExecutive::interrupt() {
+  interrupted_ = phase_;
+  const std::optional<ExecutionResult> stopped = executor_.interrupt(now_);
+  if (phase_ == Phase::kPlanning) plan_request_.reset();  // the loop stops the search
+  if (!leg_ || !stopped) return;
+  const std::vector<PlannedWaypoint>& route = leg_->route.waypoints;
+  const std::size_t reached = std::min(stopped->waypoints_reached, route.size());
+  if (phase_ == Phase::kTransit) append_flown(route, reached);
+  // The rest: from the last waypoint reached (where the UAV flies from) to the end.
+  MissionLegReport rest = *leg_;
+  const std::size_t from = std::min(std::max<std::size_t>(reached, 1) - 1, route.size() - 1);
+  rest.route.waypoints.assign(route.begin() + static_cast<std::ptrdiff_t>(from), route.end());
+  finish_leg(*stopped);
+  resume_leg_ = std::move(rest);
+}
+
+void MissionExecutive::resume() {
+  phase_ = interrupted_;
+  switch (interrupted_) {
+    case Phase::kPlanning:
+      request_plan();
+      return;
+    case Phase::kTransit:
+    case Phase::kRetrace:
+    case Phase::kReturn:
+      leg_ = std::move(resume_leg_);
+      resume_leg_.reset();
+      log(now_, fmt::format("{}: on again, {} waypoints left", leg_->kind,
+                            leg_->route.waypoints.size()));
+      close_ = false;
+      executor_.follow(leg_->route.waypoints, look_at_,
+                       interrupted_ == Phase::kTransit ? config_.view_hold_seconds : 0.0);
+      return;
+    case Phase::kFaultHold:
+      start_fault_hold();
+      return;
+    default:
+      // Nothing was under way (held after an emergency stop from a hold): hold on.
+      phase_ = Phase::kOperatorHold;
+      executor_.hold(std::numeric_limits<double>::infinity());
+      return;
+  }
+}
+
+CommandAnswer MissionExecutive::command(const OperatorCommand& command) {
+  const char* name = to_string(command.kind);
+  const auto refuse = [&](std::string why) {
+    log(now_, fmt::format("{} refused: {}", name, why));
+    return CommandAnswer{false, std::move(why)};
+  };
+  const auto accept = [&](std::string what) {
+    log(now_, fmt::format("{}: {}", name, what));
+    return CommandAnswer{true, std::move(what)};
+  };
+  const auto not_airborne = [&]() -> std::string {
+    switch (phase_) {
+      case Phase::kStart:
+        return "not flying yet";
+      case Phase::kTakingOff:
+        return "taking off: the vehicle climbs on its own; command it once it hovers";
+      case Phase::kLanding:
+        return "landing: the vehicle reels in on its own";
+      default:
+        return "the mission has ended";
+    }
+  };
+  const auto unserved = [&] {
+    return next_task_ < tasks_.size() || interrupted_ == Phase::kPlanning ||
+           interrupted_ == Phase::kTransit || interrupted_ == Phase::kRetrace;
+  };
+  const auto hold_here = [&] {
+    if (phase_ != Phase::kOperatorHold && phase_ != Phase::kEmergencyStop) interrupt();
+    executor_.hold(std::numeric_limits<double>::infinity());
+  };
+  if (phase_ == Phase::kDone) return refuse("the mission has ended");
+  switch (command.kind) {
+    case OperatorCommandKind::kMotorStop: {
+      if (!command.confirmed) return refuse("motor stop needs confirmation: the UAV falls");
+      if (airborne()) interrupt();
+      executor_.interrupt(now_);
+      plan_request_.reset();
+      pending_request_ = FlightRequest::kMotorStop;
+      phase_ = Phase::kDone;
+      report_.outcome = MissionOutcome::kMotorsStopped;
+      report_.reason = "the operator stopped the motors";
+      return accept("motors off");
+    }
+    case OperatorCommandKind::kEmergencyStop:
+      if (phase_ == Phase::kEmergencyStop) return accept("stopped already");
+      if (!airborne()) return refuse(not_airborne());
+      hold_here();
+      phase_ = Phase::kEmergencyStop;
+      return accept("holding on zero rates until cleared");
+    case OperatorCommandKind::kClearEmergencyStop:
+      if (phase_ != Phase::kEmergencyStop) return refuse("no emergency stop to clear");
+      phase_ = Phase::kOperatorHold;
+      return accept("cleared; holding until go, return or land");
+    case OperatorCommandKind::kHold:
+      if (phase_ == Phase::kEmergencyStop) return refuse("emergency stop: clear it first");
+      if (phase_ == Phase::kOperatorHold) return accept("holding already");
+      if (!airborne()) return refuse(not_airborne());
+      hold_here();
+      phase_ = Phase::kOperatorHold;
+      return accept("holding on zero rates");
+    case OperatorCommandKind::kGo:
+      if (phase_ == Phase::kEmergencyStop) return refuse("emergency stop: clear it first");
+      if (phase_ != Phase::kOperatorHold) return refuse("not holding");
+      resume();
+      return accept("going on");
+    case OperatorCommandKind::kReturn: {
+      if (phase_ == Phase::kEmergencyStop) return refuse("emergency stop: clear it first");
+      if (!airborne()) return refuse(not_airborne());
+      if (phase_ == Phase::kReturn) return accept("returning already");
+      if (phase_ != Phase::kOperatorHold) interrupt();
+      if (interrupted_ == Phase::kReturn) {
+        resume();
+        return accept("returning");
+      }
+      if (unserved()) all_served_ = false;
+      called_back_ = true;
+      next_task_ = tasks_.size();
+      resume_leg_.reset();
+      if (!start_fly_back(Phase::kReturn, 0)) start_landing();
+      return accept("returning along the flown path");
+    }
+    case OperatorCommandKind::kLand: {
+      if (phase_ == Phase::kEmergencyStop) return refuse("emergency stop: clear it first");
+      if (!airborne()) return refuse(not_airborne());
+      if (contacts_ > 0) {
+        return refuse(fmt::format(
+            "the tether wraps {} contact{}: reeling in would drag the UAV into {}; return first",
+            contacts_, contacts_ == 1 ? "" : "s", contacts_ == 1 ? "it" : "them"));
+      }
+      if (phase_ != Phase::kOperatorHold) interrupt();
+      if (unserved()) all_served_ = false;
+      landed_on_command_ = true;
+      next_task_ = tasks_.size();
+      resume_leg_.reset();
+      start_landing();
+      return accept("landing from where it is");
+    }
+  }
+  return refuse("unknown command");
 }
 
 void MissionExecutive::plan_done(PlanAnswer answer) {
@@ -194,6 +390,14 @@ void MissionExecutive::on_done(const ExecutionResult& result) {
       return;
     case Phase::kLanding:
       finish(result);
+      return;
+    case Phase::kOperatorHold:
+    case Phase::kEmergencyStop:
+      // The hold ended itself: the vehicle is not flying any more.
+      phase_ = Phase::kDone;
+      report_.outcome = MissionOutcome::kLandedInPlace;
+      report_.reason = result.reason;
+      log(now_, "holding ended: " + result.reason);
       return;
     case Phase::kStart:
     case Phase::kPlanning:
@@ -308,6 +512,12 @@ void MissionExecutive::finish(const ExecutionResult& landing) {
     spdlog::warn("mission ended on a fault: {}", fault_);
   } else if (!report_.landed) {
     report_.outcome = MissionOutcome::kLandedInPlace;
+  } else if (called_back_) {
+    report_.outcome = MissionOutcome::kReturnedOnCommand;
+    report_.reason = "the operator called it back";
+  } else if (landed_on_command_) {
+    report_.outcome = MissionOutcome::kLandedInPlace;
+    report_.reason = "landed from where it was on the operator's command";
   } else {
     report_.outcome = all_served_ ? MissionOutcome::kCompleted : MissionOutcome::kPartial;
     if (!all_served_) report_.reason = "a task could not be planned";

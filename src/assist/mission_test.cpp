@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -315,6 +316,183 @@ TEST(MissionExecutive, ASeedFliesTheSameMissionTwice) {
     EXPECT_EQ(reports[0].log[i].what, reports[1].log[i].what);
   }
   EXPECT_EQ(ends[0], ends[1]);
+}
+
+// Steps `mission` on the flight's simulator, answering plans at once, until `until` holds after
+// a tick (or the mission ends, or `timeout` simulated seconds pass); returns the last tick.
+MissionTick fly_until(Flight& flight, MissionExecutive& mission, MissionPlanner& planner,
+                      const std::function<bool(const MissionTick&)>& until,
+                      double timeout = 300.0) {
+  MissionTick last;
+  const double end = flight.sim.time() + timeout;
+  while (!mission.finished() && flight.sim.time() < end) {
+    last = tick(flight.sim, mission);
+    while (mission.plan_request()) mission.plan_done(answer(planner, *mission.plan_request()));
+    if (until(last)) break;
+  }
+  return last;
+}
+
+// Well into the first transit leg.
+const auto kInTransit = [](const MissionTick& tick) {
+  return tick.leg == 0 && tick.status.waypoint >= 2;
+};
+
+MissionReport fly_to_the_end(Flight& flight, MissionExecutive& mission, MissionPlanner& planner) {
+  fly_until(flight, mission, planner, [](const MissionTick&) { return false; });
+  return mission.report();
+}
+
+TEST(OperatorCommands, HoldStopsTheLegOnZeroRatesAndGoFinishesIt) {
+  Flight flight;
+  FixedRoutes planner({{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8), Vec3(-1.0, 2.5, 1.8)}}});
+  MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
+                           {"north"});
+  fly_until(flight, mission, planner, kInTransit);
+  ASSERT_FALSE(mission.finished());
+  const CommandAnswer held = mission.command({OperatorCommandKind::kHold});
+  EXPECT_TRUE(held.accepted) << held.reason;
+  const Vec3 there = flight.sim.true_position();
+  const double until = flight.sim.time() + 3.0;
+  while (flight.sim.time() < until) {
+    const MissionTick out = tick(flight.sim, mission);
+    EXPECT_TRUE(holds_still(out.command));
+    EXPECT_EQ(out.leg, kNoLeg);
+  }
+  EXPECT_LT((flight.sim.true_position() - there).norm(), 0.3);  // the lag and the wander only
+  EXPECT_TRUE(mission.command({OperatorCommandKind::kHold}).accepted);  // holding already
+  EXPECT_TRUE(mission.command({OperatorCommandKind::kGo}).accepted);
+  const MissionReport report = fly_to_the_end(flight, mission, planner);
+  EXPECT_EQ(report.outcome, MissionOutcome::kCompleted) << report.reason;
+  EXPECT_EQ(report.tasks_served, std::vector<std::string>{"north"});
+  ASSERT_EQ(report.legs.size(), 3U);
+  EXPECT_EQ(report.legs[0].execution.outcome, ExecutionOutcome::kInterrupted);
+  EXPECT_EQ(report.legs[1].kind, "transit");
+  EXPECT_EQ(report.legs[1].execution.outcome, ExecutionOutcome::kCompleted);
+  EXPECT_EQ(report.legs[2].kind, "return");
+  EXPECT_TRUE(report.landed);
+}
+
+TEST(OperatorCommands, ReturnGivesTheTasksUpAndComesBack) {
+  Flight flight;
+  FixedRoutes planner({{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8), Vec3(-1.0, 2.5, 1.8)}},
+                       {"east", {Vec3(1.0, -1.0, 1.5)}}});
+  MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
+                           {"north", "east"});
+  fly_until(flight, mission, planner, kInTransit);
+  const CommandAnswer called = mission.command({OperatorCommandKind::kReturn});
+  EXPECT_TRUE(called.accepted) << called.reason;
+  const MissionReport report = fly_to_the_end(flight, mission, planner);
+  EXPECT_EQ(report.outcome, MissionOutcome::kReturnedOnCommand) << report.reason;
+  EXPECT_TRUE(report.tasks_served.empty());
+  EXPECT_TRUE(report.landed);
+  EXPECT_EQ(flight.sim.state(), FlightState::kPerched);
+  EXPECT_EQ(planner.starts.size(), 1U);  // east was never planned
+  EXPECT_EQ(report.legs.back().kind, "return");
+}
+
+TEST(OperatorCommands, CommandsItCannotTakeAreRefusedAndChangeNothing) {
+  Flight flight;
+  FixedRoutes planner({{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8)}}});
+  MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
+                           {"north"});
+  for (const OperatorCommandKind kind :
+       {OperatorCommandKind::kHold, OperatorCommandKind::kGo, OperatorCommandKind::kReturn,
+        OperatorCommandKind::kLand, OperatorCommandKind::kEmergencyStop,
+        OperatorCommandKind::kClearEmergencyStop, OperatorCommandKind::kMotorStop}) {
+    const CommandAnswer answer = mission.command({kind});
+    EXPECT_FALSE(answer.accepted) << to_string(kind);
+    EXPECT_FALSE(answer.reason.empty()) << to_string(kind);
+  }
+  tick(flight.sim, mission);  // taking off now
+  EXPECT_NE(mission.command({OperatorCommandKind::kHold}).reason.find("taking off"),
+            std::string::npos);
+  fly_until(flight, mission, planner, kInTransit);
+  EXPECT_FALSE(mission.command({OperatorCommandKind::kGo}).accepted);  // not holding
+  EXPECT_FALSE(mission.command({OperatorCommandKind::kClearEmergencyStop}).accepted);
+  const CommandAnswer unconfirmed = mission.command({OperatorCommandKind::kMotorStop, false});
+  EXPECT_FALSE(unconfirmed.accepted);
+  EXPECT_NE(unconfirmed.reason.find("confirmation"), std::string::npos);
+  const MissionReport report = fly_to_the_end(flight, mission, planner);
+  EXPECT_EQ(report.outcome, MissionOutcome::kCompleted) << report.reason;
+  EXPECT_EQ(report.legs.size(), 2U);  // the transit flown in one, and the return
+  const MissionReport& ended = mission.report();
+  EXPECT_FALSE(mission.command({OperatorCommandKind::kHold}).accepted);  // it has ended
+  EXPECT_EQ(ended.outcome, MissionOutcome::kCompleted);
+}
+
+TEST(OperatorCommands, AnEmergencyStopIsLatchedUntilCleared) {
+  Flight flight;
+  FixedRoutes planner({{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8), Vec3(-1.0, 2.5, 1.8)}}});
+  MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
+                           {"north"});
+  fly_until(flight, mission, planner, kInTransit);
+  EXPECT_TRUE(mission.command({OperatorCommandKind::kEmergencyStop}).accepted);
+  for (const OperatorCommandKind kind : {OperatorCommandKind::kGo, OperatorCommandKind::kHold,
+                                         OperatorCommandKind::kReturn, OperatorCommandKind::kLand}) {
+    const CommandAnswer answer = mission.command({kind});
+    EXPECT_FALSE(answer.accepted) << to_string(kind);
+    EXPECT_NE(answer.reason.find("clear it first"), std::string::npos) << answer.reason;
+  }
+  const double until = flight.sim.time() + 2.0;
+  while (flight.sim.time() < until) EXPECT_TRUE(holds_still(tick(flight.sim, mission).command));
+  EXPECT_TRUE(mission.command({OperatorCommandKind::kClearEmergencyStop}).accepted);
+  EXPECT_TRUE(holds_still(tick(flight.sim, mission).command));  // still holding
+  EXPECT_TRUE(mission.command({OperatorCommandKind::kGo}).accepted);
+  const MissionReport report = fly_to_the_end(flight, mission, planner);
+  EXPECT_EQ(report.outcome, MissionOutcome::kCompleted) << report.reason;
+  EXPECT_EQ(report.tasks_served, std::vector<std::string>{"north"});
+}
+
+TEST(OperatorCommands, LandingIsRefusedWhileTheTetherWrapsAContact) {
+  Flight flight;
+  FixedRoutes planner(
+      {{"behind", {Vec3(1.0, 0.3, 1.4), Vec3(2.6, 0.5, 1.4), Vec3(3.2, 2.0, 1.4)}}});
+  MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
+                           {"behind"});
+  const MissionTick wrapped = fly_until(flight, mission, planner, [](const MissionTick& out) {
+    return out.leg == 0 && out.status.contact_count > 0;
+  });
+  ASSERT_GT(wrapped.status.contact_count, 0U);
+  const CommandAnswer land = mission.command({OperatorCommandKind::kLand});
+  EXPECT_FALSE(land.accepted);
+  EXPECT_NE(land.reason.find("return first"), std::string::npos) << land.reason;
+  EXPECT_TRUE(mission.command({OperatorCommandKind::kReturn}).accepted);
+  const MissionReport report = fly_to_the_end(flight, mission, planner);
+  EXPECT_EQ(report.outcome, MissionOutcome::kReturnedOnCommand) << report.reason;
+  EXPECT_TRUE(report.landed);
+  EXPECT_TRUE(flight.sim.tether_contacts().empty());
+}
+
+TEST(OperatorCommands, LandFromWhereItIsWithAStraightTether) {
+  Flight flight;
+  FixedRoutes planner({{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8), Vec3(-1.0, 2.5, 1.8)}}});
+  MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
+                           {"north"});
+  fly_until(flight, mission, planner, kInTransit);
+  EXPECT_TRUE(mission.command({OperatorCommandKind::kLand}).accepted);
+  const MissionReport report = fly_to_the_end(flight, mission, planner);
+  EXPECT_EQ(report.outcome, MissionOutcome::kLandedInPlace) << report.reason;
+  EXPECT_NE(report.reason.find("operator"), std::string::npos);
+  EXPECT_TRUE(report.landed);
+  EXPECT_TRUE(report.tasks_served.empty());
+}
+
+TEST(OperatorCommands, AConfirmedMotorStopStopsTheMotorsAtTheNextTick) {
+  Flight flight;
+  FixedRoutes planner({{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8)}}});
+  MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
+                           {"north"});
+  fly_until(flight, mission, planner, kInTransit);
+  EXPECT_TRUE(mission.command({OperatorCommandKind::kMotorStop, true}).accepted);
+  EXPECT_FALSE(mission.finished());  // until the request has gone out
+  const MissionTick out = tick(flight.sim, mission);
+  EXPECT_TRUE(mission.finished());
+  EXPECT_EQ(out.request, FlightRequest::kMotorStop);
+  EXPECT_TRUE(holds_still(out.command));
+  flight.sim.advance();
+  EXPECT_EQ(flight.sim.state(), FlightState::kMotorsStopped);
+  EXPECT_EQ(mission.report().outcome, MissionOutcome::kMotorsStopped);
 }
 
 // A vehicle that never leaves the platform.

@@ -42,6 +42,7 @@ enum class ExecutionOutcome {
   kAborted,    // inputs stayed bad, or the vehicle rejected a command
   kTimedOut,   // the path took longer than path_timeout
   kNotFlying,  // the vehicle was not in a state to fly (e.g. take-off failed)
+  kInterrupted,  // the operator stopped it (Executor::interrupt)
 };
 const char* to_string(ExecutionOutcome outcome);
 
@@ -98,6 +99,10 @@ class Executor {
   // One control tick at `now` (the loop's clock, the same as Telemetry::time) with the newest
   // sample, if any. Never waits.
   ExecutorTick step(double now, const std::optional<Telemetry>& telemetry);
+
+  // Ends the activity under way at `now` and returns its result (kInterrupted; the next step
+  // holds on zero rates); nothing when there is none.
+  std::optional<ExecutionResult> interrupt(double now);
 
   bool busy() const { return activity_ != Activity::kNone; }
   // The tension estimate so far (it persists across activities: one tether, one flight).

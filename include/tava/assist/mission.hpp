@@ -90,8 +90,11 @@ enum class MissionOutcome {
   kCompleted,        // every task served, returned and landed
   kPartial,          // landed on the platform, but some task could not be planned or flown
   kReturnedOnFault,  // a fault ended the mission early; returned and landed on the platform
-  kLandedInPlace,    // the return failed too; landed (reeled in) from where it was
+  kLandedInPlace,    // the return failed too, or the operator landed it; landed (reeled in)
+                     // from where it was
   kNotFlying,        // take-off failed
+  kReturnedOnCommand,  // the operator called it back; returned and landed on the platform
+  kMotorsStopped,      // the operator stopped the motors
 };
 const char* to_string(MissionOutcome outcome);
 
@@ -142,6 +145,29 @@ inline constexpr std::size_t kNoLeg = static_cast<std::size_t>(-1);
 using MissionObserver =
     std::function<void(std::size_t leg, const Telemetry&, const FollowerStatus&)>;
 
+// What the operator may ask of a mission under way. Each is answered at once, accepted or
+// refused with the reason; a refused one changes nothing.
+enum class OperatorCommandKind {
+  kHold,                // hold where it is on zero rates (a leg or a plan is interrupted)
+  kGo,                  // after a hold: go on with what was interrupted
+  kReturn,              // give the tasks up, return along the flown path and land
+  kLand,                // land from where it is (only with no contact on the tether)
+  kEmergencyStop,       // a latched hold: zero rates until kClearEmergencyStop
+  kClearEmergencyStop,  // the latch off: it then holds until go, return or land
+  kMotorStop,           // motors off, the UAV falls: only with `confirmed`
+};
+const char* to_string(OperatorCommandKind kind);
+
+struct OperatorCommand {
+  OperatorCommandKind kind = OperatorCommandKind::kHold;
+  bool confirmed = false;  // kMotorStop: the operator confirmed that the UAV will fall
+};
+
+struct CommandAnswer {
+  bool accepted = false;
+  std::string reason;  // why it was refused, or what it does
+};
+
 // One control tick's answer.
 struct MissionTick {
   VehicleCommand command;  // to send this tick: zero unless a path is followed on good inputs
@@ -165,8 +191,13 @@ class MissionExecutive {
   const std::optional<PlanRequest>& plan_request() const { return plan_request_; }
   // An answer to plan_request(); one to any other request (e.g. past its deadline) is ignored.
   void plan_done(PlanAnswer answer);
+  // An operator command, between two ticks (the next step acts on it).
+  CommandAnswer command(const OperatorCommand& command);
 
-  bool finished() const { return phase_ == Phase::kDone; }
+  // Ended, and nothing left to tell the vehicle (a motor stop goes out with the next step).
+  bool finished() const {
+    return phase_ == Phase::kDone && pending_request_ == FlightRequest::kNone;
+  }
   const MissionReport& report() const { return report_; }
 
  private:
@@ -178,9 +209,16 @@ class MissionExecutive {
     kRetrace,
     kReturn,
     kFaultHold,
+    kOperatorHold,   // held on the operator's command; `interrupted_` says what go resumes
+    kEmergencyStop,  // latched: zero rates until cleared
     kLanding,
     kDone
   };
+  // In flight and not on its own way up or down: where hold, return, land and e-stop apply.
+  bool airborne() const;
+  // Stops the leg or plan under way and keeps what go resumes.
+  void interrupt();
+  void resume();
 
   void on_done(const ExecutionResult& result);
   void next_task();
@@ -214,6 +252,12 @@ class MissionExecutive {
   std::vector<PlannedWaypoint> flown_;   // hover point to where the UAV is, as planned
   std::size_t keep_ = 0;                 // a retrace or return ends at flown_[keep_]
   bool all_served_ = true;
+  Phase interrupted_ = Phase::kStart;             // what the operator's hold stopped
+  std::optional<MissionLegReport> resume_leg_;    // the rest of the leg it stopped
+  FlightRequest pending_request_ = FlightRequest::kNone;  // made at the next step
+  bool called_back_ = false;                      // the operator's return
+  bool landed_on_command_ = false;                // the operator's land
+  std::size_t contacts_ = 0;  // on the tether's planned stack where the UAV last flew
   std::string fault_;
   bool on_fault_ = false;  // finishing after a fault
   bool return_failed_ = false;
