@@ -15,6 +15,7 @@
 #include "cli_common.hpp"
 #include "flight_options.hpp"
 #include "tava/core/error.hpp"
+#include "tava/scenario/command_script.hpp"
 #include "tava/session/assist_mission.hpp"
 #include "tava/session/task_views.hpp"
 
@@ -32,6 +33,7 @@ struct AssistOptions {
   double view_hold = MissionConfig{}.view_hold_seconds;
   double speed = 0.0;     // 0: simulated time, as fast as it runs
   double duration = 0.0;  // 0: until the mission ends
+  std::string commands;   // a command script; none when empty
   FlightSettings flight;  // localization, hover wander, tensions, plausibility margin
 };
 
@@ -75,8 +77,10 @@ TelemetryOutage parse_fault(const std::string& text) {
 }
 
 int run_assist(const AssistOptions& options) {
-  const LoadedMap loaded = load_map(options.scenario);
   AssistSettings settings;
+  // Checked before anything is computed: a bad script is bad input, and nothing flies.
+  if (!options.commands.empty()) settings.commands = load_command_script(options.commands);
+  const LoadedMap loaded = load_map(options.scenario);
   settings.tasks = options.tasks;
   for (const std::string& fault : options.faults) settings.outages.push_back(parse_fault(fault));
   for (const std::string& text : options.viewpoints) {
@@ -105,14 +109,13 @@ int run_assist(const AssistOptions& options) {
   return static_cast<int>(result.exit_code);
 }
 
-}  // namespace
-
-void add_assist(CLI::App& app, CommandList& commands) {
+// `assist` and `run` take the same options; `run` is the live system without a network, on the
+// wall clock by default and driven by a command script.
+void add_mission_command(CLI::App& app, CommandList& commands, const char* name,
+                         const char* description, double default_speed) {
   auto options = std::make_shared<AssistOptions>();
-  CLI::App* command = app.add_subcommand(
-      "assist",
-      "fly the autonomous visual-assistance mission for a sequence of tasks in the "
-      "simulator");
+  options->speed = default_speed;
+  CLI::App* command = app.add_subcommand(name, description);
   command->add_option("--scenario", options->scenario, "scenario file (YAML)")->required();
   command->add_option("--task", options->tasks, "task to serve (repeat for a sequence)")
       ->required();
@@ -129,17 +132,33 @@ void add_assist(CLI::App& app, CommandList& commands) {
   command
       ->add_option("--speed", options->speed,
                    "fly on the wall clock at this speed-up (1: real time), planning on its own "
-                   "thread while the UAV holds; default: simulated time, as fast as it runs")
-      ->check(CLI::Range(0.01, 1000.0));
+                   "thread while the UAV holds; 0: simulated time, as fast as it runs")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
   command
       ->add_option("--duration", options->duration,
                    "stop after this many seconds of the clock, the UAV holding (outcome "
                    "'stopped')")
       ->check(CLI::Range(0.0, 1e6));
+  command->add_option("--commands", options->commands,
+                      "command script (YAML): operator commands at times of the clock");
   command->add_option("--fault", options->faults,
                       "inject a fault: lost-telemetry@START:DURATION (seconds; repeatable)");
   add_flight_options(*command, options->flight);
   commands.push_back({command, [options] { return run_assist(*options); }});
+}
+
+}  // namespace
+
+void add_assist(CLI::App& app, CommandList& commands) {
+  add_mission_command(app, commands, "assist",
+                      "fly the autonomous visual-assistance mission for a sequence of tasks in "
+                      "the simulator (simulated time by default)",
+                      0.0);
+  add_mission_command(app, commands, "run",
+                      "the live system without a network: the mission on the wall clock (real "
+                      "time by default), driven by a command script",
+                      1.0);
 }
 
 }  // namespace tava::cli

@@ -1,6 +1,7 @@
 // `tava assist`: the mission in the simulator on a small room, its faults and its errors.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -67,6 +68,42 @@ TEST_F(CliTest, AssistFliesOnTheWallClockAndStopsAtItsDuration) {
   EXPECT_NEAR(json["simulated_s"].get<double>(), 6.0, 1e-6);
   EXPECT_EQ(json["loop"]["clock"], "simulated");
   EXPECT_NE(json["reason"].get<std::string>().find("duration"), std::string::npos);
+}
+
+// `tava run` is the live system without a network: here in simulated time (--speed 0), driven
+// by a command script whose answers the report keeps. A bad script flies nothing.
+TEST_F(CliTest, RunFollowsACommandScriptAndRefusesABadOne) {
+  const std::string scenario = write("room.yaml", room()).string();
+  const std::string script = write("commands.yaml",
+                                   "commands:\n"
+                                   "  - {at: 1, command: hold}\n"
+                                   "  - {at: 6, command: hold}\n"
+                                   "  - {at: 8, command: return}\n")
+                                 .string();
+  const std::string out = (work_ / "run.json").string();
+  CommandResult result =
+      tava("run --scenario " + scenario + " --task inspect --task lift --speed 0 --commands " +
+           script + " --out " + out);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  nlohmann::json json = nlohmann::json::parse(read_file(out));
+  EXPECT_EQ(json["outcome"], "returned_on_command") << json["reason"];
+  EXPECT_TRUE(json["landed"].get<bool>());
+  ASSERT_EQ(json["commands"].size(), 3U);
+  EXPECT_FALSE(json["commands"][0]["accepted"].get<bool>());  // still taking off at 1 s
+  EXPECT_NE(json["commands"][0]["reason"].get<std::string>().find("taking off"), std::string::npos);
+  EXPECT_TRUE(json["commands"][1]["accepted"].get<bool>());
+  EXPECT_EQ(json["commands"][2]["command"], "return");
+  EXPECT_TRUE(json["commands"][2]["accepted"].get<bool>());
+
+  const std::string bad = write("bad.yaml", "commands:\n  - {at: 2, command: hover}\n").string();
+  const std::string nothing = (work_ / "nothing.json").string();
+  result = tava("run --scenario " + scenario + " --task inspect --commands " + bad + " --out " +
+                nothing);
+  EXPECT_EQ(result.exit_code, 3) << result.err;
+  EXPECT_NE(result.err.find("bad.yaml:2: key 'commands[0].command': unknown command 'hover'"),
+            std::string::npos)
+      << result.err;
+  EXPECT_FALSE(std::filesystem::exists(nothing));
 }
 
 TEST_F(CliTest, AssistServesATaskSequenceThenReturnsAndLands) {

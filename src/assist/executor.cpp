@@ -266,10 +266,9 @@ ExecutorTick Executor::step_follow(double now, const Input& input) {
     }
   }
   if (now - result_.start_time > config_.path_timeout) {
-    return end(ExecutionOutcome::kTimedOut,
-               fmt::format("path not finished within {:.0f} s (at waypoint {} of {})",
-                           config_.path_timeout, tick.status.waypoint, path_size_),
-               now, std::move(tick));
+    std::string reason = fmt::format("path not finished within {:.0f} s (at waypoint {} of {})",
+                                     config_.path_timeout, tick.status.waypoint, path_size_);
+    return end(ExecutionOutcome::kTimedOut, std::move(reason), now, std::move(tick));
   }
   return tick;
 }

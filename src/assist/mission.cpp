@@ -201,8 +201,8 @@ void MissionExecutive::resume() {
     case Phase::kReturn:
       leg_ = std::move(resume_leg_);
       resume_leg_.reset();
-      log(now_, fmt::format("{}: on again, {} waypoints left", leg_->kind,
-                            leg_->route.waypoints.size()));
+      log(now_,
+          fmt::format("{}: on again, {} waypoints left", leg_->kind, leg_->route.waypoints.size()));
       close_ = false;
       executor_.follow(leg_->route.waypoints, look_at_,
                        interrupted_ == Phase::kTransit ? config_.view_hold_seconds : 0.0);
@@ -218,7 +218,8 @@ void MissionExecutive::resume() {
   }
 }
 
-CommandAnswer MissionExecutive::command(const OperatorCommand& command) {
+CommandAnswer MissionExecutive::command(const OperatorCommand& command, double now) {
+  now_ = std::max(now_, now);
   const char* name = to_string(command.kind);
   const auto refuse = [&](std::string why) {
     log(now_, fmt::format("{} refused: {}", name, why));

@@ -345,12 +345,13 @@ MissionReport fly_to_the_end(Flight& flight, MissionExecutive& mission, MissionP
 
 TEST(OperatorCommands, HoldStopsTheLegOnZeroRatesAndGoFinishesIt) {
   Flight flight;
-  FixedRoutes planner({{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8), Vec3(-1.0, 2.5, 1.8)}}});
+  FixedRoutes planner(
+      {{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8), Vec3(-1.0, 2.5, 1.8)}}});
   MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
                            {"north"});
   fly_until(flight, mission, planner, kInTransit);
   ASSERT_FALSE(mission.finished());
-  const CommandAnswer held = mission.command({OperatorCommandKind::kHold});
+  const CommandAnswer held = mission.command({OperatorCommandKind::kHold}, flight.sim.time());
   EXPECT_TRUE(held.accepted) << held.reason;
   const Vec3 there = flight.sim.true_position();
   const double until = flight.sim.time() + 3.0;
@@ -360,8 +361,9 @@ TEST(OperatorCommands, HoldStopsTheLegOnZeroRatesAndGoFinishesIt) {
     EXPECT_EQ(out.leg, kNoLeg);
   }
   EXPECT_LT((flight.sim.true_position() - there).norm(), 0.3);  // the lag and the wander only
-  EXPECT_TRUE(mission.command({OperatorCommandKind::kHold}).accepted);  // holding already
-  EXPECT_TRUE(mission.command({OperatorCommandKind::kGo}).accepted);
+  EXPECT_TRUE(mission.command({OperatorCommandKind::kHold}, flight.sim.time())
+                  .accepted);  // holding already
+  EXPECT_TRUE(mission.command({OperatorCommandKind::kGo}, flight.sim.time()).accepted);
   const MissionReport report = fly_to_the_end(flight, mission, planner);
   EXPECT_EQ(report.outcome, MissionOutcome::kCompleted) << report.reason;
   EXPECT_EQ(report.tasks_served, std::vector<std::string>{"north"});
@@ -380,7 +382,7 @@ TEST(OperatorCommands, ReturnGivesTheTasksUpAndComesBack) {
   MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
                            {"north", "east"});
   fly_until(flight, mission, planner, kInTransit);
-  const CommandAnswer called = mission.command({OperatorCommandKind::kReturn});
+  const CommandAnswer called = mission.command({OperatorCommandKind::kReturn}, flight.sim.time());
   EXPECT_TRUE(called.accepted) << called.reason;
   const MissionReport report = fly_to_the_end(flight, mission, planner);
   EXPECT_EQ(report.outcome, MissionOutcome::kReturnedOnCommand) << report.reason;
@@ -400,45 +402,53 @@ TEST(OperatorCommands, CommandsItCannotTakeAreRefusedAndChangeNothing) {
        {OperatorCommandKind::kHold, OperatorCommandKind::kGo, OperatorCommandKind::kReturn,
         OperatorCommandKind::kLand, OperatorCommandKind::kEmergencyStop,
         OperatorCommandKind::kClearEmergencyStop, OperatorCommandKind::kMotorStop}) {
-    const CommandAnswer answer = mission.command({kind});
+    const CommandAnswer answer = mission.command({kind}, flight.sim.time());
     EXPECT_FALSE(answer.accepted) << to_string(kind);
     EXPECT_FALSE(answer.reason.empty()) << to_string(kind);
   }
   tick(flight.sim, mission);  // taking off now
-  EXPECT_NE(mission.command({OperatorCommandKind::kHold}).reason.find("taking off"),
-            std::string::npos);
+  EXPECT_NE(
+      mission.command({OperatorCommandKind::kHold}, flight.sim.time()).reason.find("taking off"),
+      std::string::npos);
   fly_until(flight, mission, planner, kInTransit);
-  EXPECT_FALSE(mission.command({OperatorCommandKind::kGo}).accepted);  // not holding
-  EXPECT_FALSE(mission.command({OperatorCommandKind::kClearEmergencyStop}).accepted);
-  const CommandAnswer unconfirmed = mission.command({OperatorCommandKind::kMotorStop, false});
+  EXPECT_FALSE(
+      mission.command({OperatorCommandKind::kGo}, flight.sim.time()).accepted);  // not holding
+  EXPECT_FALSE(
+      mission.command({OperatorCommandKind::kClearEmergencyStop}, flight.sim.time()).accepted);
+  const CommandAnswer unconfirmed =
+      mission.command({OperatorCommandKind::kMotorStop, false}, flight.sim.time());
   EXPECT_FALSE(unconfirmed.accepted);
   EXPECT_NE(unconfirmed.reason.find("confirmation"), std::string::npos);
   const MissionReport report = fly_to_the_end(flight, mission, planner);
   EXPECT_EQ(report.outcome, MissionOutcome::kCompleted) << report.reason;
   EXPECT_EQ(report.legs.size(), 2U);  // the transit flown in one, and the return
   const MissionReport& ended = mission.report();
-  EXPECT_FALSE(mission.command({OperatorCommandKind::kHold}).accepted);  // it has ended
+  EXPECT_FALSE(
+      mission.command({OperatorCommandKind::kHold}, flight.sim.time()).accepted);  // it has ended
   EXPECT_EQ(ended.outcome, MissionOutcome::kCompleted);
 }
 
 TEST(OperatorCommands, AnEmergencyStopIsLatchedUntilCleared) {
   Flight flight;
-  FixedRoutes planner({{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8), Vec3(-1.0, 2.5, 1.8)}}});
+  FixedRoutes planner(
+      {{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8), Vec3(-1.0, 2.5, 1.8)}}});
   MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
                            {"north"});
   fly_until(flight, mission, planner, kInTransit);
-  EXPECT_TRUE(mission.command({OperatorCommandKind::kEmergencyStop}).accepted);
-  for (const OperatorCommandKind kind : {OperatorCommandKind::kGo, OperatorCommandKind::kHold,
-                                         OperatorCommandKind::kReturn, OperatorCommandKind::kLand}) {
-    const CommandAnswer answer = mission.command({kind});
+  EXPECT_TRUE(mission.command({OperatorCommandKind::kEmergencyStop}, flight.sim.time()).accepted);
+  for (const OperatorCommandKind kind :
+       {OperatorCommandKind::kGo, OperatorCommandKind::kHold, OperatorCommandKind::kReturn,
+        OperatorCommandKind::kLand}) {
+    const CommandAnswer answer = mission.command({kind}, flight.sim.time());
     EXPECT_FALSE(answer.accepted) << to_string(kind);
     EXPECT_NE(answer.reason.find("clear it first"), std::string::npos) << answer.reason;
   }
   const double until = flight.sim.time() + 2.0;
   while (flight.sim.time() < until) EXPECT_TRUE(holds_still(tick(flight.sim, mission).command));
-  EXPECT_TRUE(mission.command({OperatorCommandKind::kClearEmergencyStop}).accepted);
+  EXPECT_TRUE(
+      mission.command({OperatorCommandKind::kClearEmergencyStop}, flight.sim.time()).accepted);
   EXPECT_TRUE(holds_still(tick(flight.sim, mission).command));  // still holding
-  EXPECT_TRUE(mission.command({OperatorCommandKind::kGo}).accepted);
+  EXPECT_TRUE(mission.command({OperatorCommandKind::kGo}, flight.sim.time()).accepted);
   const MissionReport report = fly_to_the_end(flight, mission, planner);
   EXPECT_EQ(report.outcome, MissionOutcome::kCompleted) << report.reason;
   EXPECT_EQ(report.tasks_served, std::vector<std::string>{"north"});
@@ -454,10 +464,10 @@ TEST(OperatorCommands, LandingIsRefusedWhileTheTetherWrapsAContact) {
     return out.leg == 0 && out.status.contact_count > 0;
   });
   ASSERT_GT(wrapped.status.contact_count, 0U);
-  const CommandAnswer land = mission.command({OperatorCommandKind::kLand});
+  const CommandAnswer land = mission.command({OperatorCommandKind::kLand}, flight.sim.time());
   EXPECT_FALSE(land.accepted);
   EXPECT_NE(land.reason.find("return first"), std::string::npos) << land.reason;
-  EXPECT_TRUE(mission.command({OperatorCommandKind::kReturn}).accepted);
+  EXPECT_TRUE(mission.command({OperatorCommandKind::kReturn}, flight.sim.time()).accepted);
   const MissionReport report = fly_to_the_end(flight, mission, planner);
   EXPECT_EQ(report.outcome, MissionOutcome::kReturnedOnCommand) << report.reason;
   EXPECT_TRUE(report.landed);
@@ -466,11 +476,12 @@ TEST(OperatorCommands, LandingIsRefusedWhileTheTetherWrapsAContact) {
 
 TEST(OperatorCommands, LandFromWhereItIsWithAStraightTether) {
   Flight flight;
-  FixedRoutes planner({{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8), Vec3(-1.0, 2.5, 1.8)}}});
+  FixedRoutes planner(
+      {{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8), Vec3(-1.0, 2.5, 1.8)}}});
   MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
                            {"north"});
   fly_until(flight, mission, planner, kInTransit);
-  EXPECT_TRUE(mission.command({OperatorCommandKind::kLand}).accepted);
+  EXPECT_TRUE(mission.command({OperatorCommandKind::kLand}, flight.sim.time()).accepted);
   const MissionReport report = fly_to_the_end(flight, mission, planner);
   EXPECT_EQ(report.outcome, MissionOutcome::kLandedInPlace) << report.reason;
   EXPECT_NE(report.reason.find("operator"), std::string::npos);
@@ -484,7 +495,7 @@ TEST(OperatorCommands, AConfirmedMotorStopStopsTheMotorsAtTheNextTick) {
   MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
                            {"north"});
   fly_until(flight, mission, planner, kInTransit);
-  EXPECT_TRUE(mission.command({OperatorCommandKind::kMotorStop, true}).accepted);
+  EXPECT_TRUE(mission.command({OperatorCommandKind::kMotorStop, true}, flight.sim.time()).accepted);
   EXPECT_FALSE(mission.finished());  // until the request has gone out
   const MissionTick out = tick(flight.sim, mission);
   EXPECT_TRUE(mission.finished());

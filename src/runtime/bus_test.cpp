@@ -37,6 +37,7 @@ TEST(Topic, PublishersAndSubscribersOnOtherThreadsLoseNothingThatFits) {
   Topic<int> topic;
   const auto subscriber = topic.subscribe(100000);
   std::vector<std::thread> publishers;
+  publishers.reserve(4);
   for (int t = 0; t < 4; ++t) {
     publishers.emplace_back([&topic] {
       for (int i = 0; i < 5000; ++i) topic.publish(i);

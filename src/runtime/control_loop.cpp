@@ -21,7 +21,7 @@ ControlLoop::ControlLoop(Clock& clock, TetheredVehicle& vehicle, PlanningWorker&
                          const ControlLoopConfig& config, LiveBus* bus)
     : clock_(clock), vehicle_(vehicle), worker_(worker), config_(config), bus_(bus) {}
 
-void ControlLoop::exchange_plans(MissionExecutive& mission, LoopTiming& timing) {
+void ControlLoop::exchange_plans(MissionExecutive& mission, LoopReport& report) {
   while (true) {
     if (std::optional<PlanAnswer> answer = worker_.take_answer()) {
       submitted_.reset();
@@ -32,20 +32,43 @@ void ControlLoop::exchange_plans(MissionExecutive& mission, LoopTiming& timing) 
       // The mission gave this plan up (its deadline passed): stop the search.
       worker_.cancel();
       submitted_.reset();
-      ++timing.plans_cancelled;
+      ++report.plans_cancelled;
     }
     if (request && !submitted_ && worker_.submit(*request)) {
       submitted_ = request->id;
-      ++timing.plans;
+      ++report.plans;
     }
     if (!clock_.simulated() || !submitted_) return;
     worker_.wait();  // simulated time stands still while the worker plans
   }
 }
 
-LoopTiming ControlLoop::run(MissionExecutive& mission, const std::function<double()>& step_world,
+void ControlLoop::post(const OperatorCommand& command) {
+  const std::lock_guard<std::mutex> lock(posted_mutex_);
+  posted_.push_back(command);
+}
+
+void ControlLoop::give_commands(MissionExecutive& mission, double now, LoopReport& report) {
+  std::vector<OperatorCommand> due;
+  for (; next_scripted_ < config_.commands.size() && config_.commands[next_scripted_].at <= now;
+       ++next_scripted_) {
+    due.push_back(config_.commands[next_scripted_].command);
+  }
+  {
+    const std::lock_guard<std::mutex> lock(posted_mutex_);
+    due.insert(due.end(), posted_.begin(), posted_.end());
+    posted_.clear();
+  }
+  for (const OperatorCommand& command : due) {
+    const AnsweredCommand answered{now, command, mission.command(command, now)};
+    if (bus_ != nullptr) bus_->answers.publish(answered);
+    report.commands.push_back(answered);
+  }
+}
+
+LoopReport ControlLoop::run(MissionExecutive& mission, const std::function<double()>& step_world,
                             const MissionObserver& observer) {
-  LoopTiming timing;
+  LoopReport report;
   std::vector<double> lateness;
   std::size_t logged = 0;
   const double start = clock_.now();
@@ -53,7 +76,7 @@ LoopTiming ControlLoop::run(MissionExecutive& mission, const std::function<doubl
     const double due = start + static_cast<double>(k) * config_.period;
     if (config_.max_duration > 0.0 && due - start > config_.max_duration) {
       vehicle_.send(VehicleCommand{});  // the run ends; the vehicle holds
-      timing.stopped_at_duration = true;
+      report.stopped_at_duration = true;
       break;
     }
     clock_.sleep_until(due);
@@ -61,6 +84,7 @@ LoopTiming ControlLoop::run(MissionExecutive& mission, const std::function<doubl
     published.lateness = std::max(0.0, clock_.now() - due);
     lateness.push_back(published.lateness);
     published.time = step_world ? step_world() : clock_.now();
+    give_commands(mission, published.time, report);
     published.telemetry = vehicle_.latest_telemetry();
     const MissionTick tick = mission.step(published.time, published.telemetry);
     apply(tick.command, tick.request, vehicle_);
@@ -76,14 +100,14 @@ LoopTiming ControlLoop::run(MissionExecutive& mission, const std::function<doubl
         bus_->log.publish(MissionLogLine{entry.time, entry.what});
       }
     }
-    exchange_plans(mission, timing);
+    exchange_plans(mission, report);
   }
   std::sort(lateness.begin(), lateness.end());
-  timing.ticks = lateness.size();
-  timing.lateness_p50 = quantile(lateness, 0.5);
-  timing.lateness_p99 = quantile(lateness, 0.99);
-  timing.lateness_max = lateness.empty() ? 0.0 : lateness.back();
-  return timing;
+  report.ticks = lateness.size();
+  report.lateness_p50 = quantile(lateness, 0.5);
+  report.lateness_p99 = quantile(lateness, 0.99);
+  report.lateness_max = lateness.empty() ? 0.0 : lateness.back();
+  return report;
 }
 
 }  // namespace tava

@@ -60,7 +60,7 @@ TEST(ControlLoop, InSimulatedTimeItFliesTheSameMissionAsTheBatchLoop) {
   const auto ticks = bus.ticks.subscribe(100000);
   const auto log = bus.log.subscribe(1000);
   ControlLoop loop(clock, live.sim, worker, ControlLoopConfig{}, &bus);
-  const LoopTiming timing = loop.run(mission, [&live] {
+  const LoopReport timing = loop.run(mission, [&live] {
     live.sim.advance();
     return live.sim.time();
   });
@@ -89,7 +89,7 @@ TEST(ControlLoop, OnTheWallClockTicksGoOnWhilePlanning) {
   LiveBus bus;
   const auto ticks = bus.ticks.subscribe(100000);
   ControlLoop loop(clock, flight.sim, worker, ControlLoopConfig{}, &bus);
-  const LoopTiming timing = loop.run(mission, [&flight] {
+  const LoopReport timing = loop.run(mission, [&flight] {
     flight.sim.advance();
     return flight.sim.time();
   });
@@ -120,7 +120,7 @@ TEST(ControlLoop, APlanPastItsDeadlineIsStopped) {
   PlanningWorker worker(planner);
   ControlLoop loop(clock, flight.sim, worker, ControlLoopConfig{});
   const auto start = std::chrono::steady_clock::now();
-  const LoopTiming timing = loop.run(mission, [&flight] {
+  const LoopReport timing = loop.run(mission, [&flight] {
     flight.sim.advance();
     return flight.sim.time();
   });
@@ -143,7 +143,7 @@ TEST(ControlLoop, StopsOnZeroRatesAtItsDuration) {
   ControlLoopConfig config;
   config.max_duration = 8.0;
   ControlLoop loop(clock, flight.sim, worker, config);
-  const LoopTiming timing = loop.run(mission, [&flight] {
+  const LoopReport timing = loop.run(mission, [&flight] {
     flight.sim.advance();
     return flight.sim.time();
   });
@@ -151,6 +151,47 @@ TEST(ControlLoop, StopsOnZeroRatesAtItsDuration) {
   EXPECT_FALSE(mission.finished());
   EXPECT_EQ(timing.ticks, 160U);
   EXPECT_NEAR(flight.sim.time(), 8.0, 1e-9);
+}
+
+// The script's commands reach the mission at their times, posted ones before the next tick; each
+// answer is kept and published.
+TEST(ControlLoop, ScriptedAndPostedCommandsReachTheMission) {
+  Flight flight;
+  FixedRoutes planner(kRoutes);
+  MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
+                           {"north", "east"});
+  SimulatedClock clock;
+  PlanningWorker worker(planner);
+  LiveBus bus;
+  const auto answers = bus.answers.subscribe(10);
+  ControlLoopConfig config;
+  config.commands = {{6.0, {OperatorCommandKind::kHold}}, {9.0, {OperatorCommandKind::kGo}}};
+  ControlLoop loop(clock, flight.sim, worker, config, &bus);
+  bool posted = false;
+  const LoopReport report = loop.run(
+      mission,
+      [&flight] {
+        flight.sim.advance();
+        return flight.sim.time();
+      },
+      [&](std::size_t, const Telemetry& telemetry, const FollowerStatus&) {
+        if (!posted && telemetry.time >= 15.0) {
+          loop.post({OperatorCommandKind::kReturn});
+          posted = true;
+        }
+      });
+  ASSERT_EQ(report.commands.size(), 3U);
+  EXPECT_NEAR(report.commands[0].time, 6.0, 1e-9);
+  EXPECT_NEAR(report.commands[1].time, 9.0, 1e-9);
+  EXPECT_NEAR(report.commands[2].time, 15.05, 1e-9);  // the tick after it was posted
+  for (const AnsweredCommand& given : report.commands) {
+    EXPECT_TRUE(given.answer.accepted)
+        << to_string(given.command.kind) << ": " << given.answer.reason;
+  }
+  EXPECT_EQ(answers->drain().size(), 3U);
+  EXPECT_EQ(mission.report().outcome, MissionOutcome::kReturnedOnCommand)
+      << mission.report().reason;
+  EXPECT_TRUE(mission.report().landed);
 }
 
 }  // namespace

@@ -178,7 +178,8 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
   ControlLoopConfig loop_config;
   loop_config.period = vehicle.telemetry_period();
   loop_config.max_duration = settings.max_duration;
-  LoopTiming timing;
+  loop_config.commands = settings.commands;
+  LoopReport timing;
   {
     PlanningWorker worker(planner);
     ControlLoop loop(*loop_clock, vehicle, worker, loop_config);
@@ -208,6 +209,13 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
   nlohmann::json legs = nlohmann::json::array();
   for (std::size_t n = 0; n < report.legs.size(); ++n) {
     legs.push_back(leg_json(report.legs[n], records[n]));
+  }
+  nlohmann::json commands = nlohmann::json::array();
+  for (const AnsweredCommand& given : timing.commands) {
+    commands.push_back({{"time_s", given.time},
+                        {"command", to_string(given.command.kind)},
+                        {"accepted", given.answer.accepted},
+                        {"reason", given.answer.reason}});
   }
   nlohmann::json log = nlohmann::json::array();
   for (const MissionLogEntry& entry : report.log) {
@@ -245,6 +253,7 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
       {"tasks_served", report.tasks_served},
       {"legs", legs},
       {"log", log},
+      {"commands", commands},
       {"collisions", safety.collisions.size()},
       {"clearance", clearance.json()},
       {"contacts",

@@ -87,12 +87,12 @@ PlanAnswer answer(MissionPlanner& planner, const PlanRequest& request,
                   const std::atomic<bool>& stop = kPlanToTheEnd);
 
 enum class MissionOutcome {
-  kCompleted,        // every task served, returned and landed
-  kPartial,          // landed on the platform, but some task could not be planned or flown
-  kReturnedOnFault,  // a fault ended the mission early; returned and landed on the platform
-  kLandedInPlace,    // the return failed too, or the operator landed it; landed (reeled in)
-                     // from where it was
-  kNotFlying,        // take-off failed
+  kCompleted,          // every task served, returned and landed
+  kPartial,            // landed on the platform, but some task could not be planned or flown
+  kReturnedOnFault,    // a fault ended the mission early; returned and landed on the platform
+  kLandedInPlace,      // the return failed too, or the operator landed it; landed (reeled in)
+                       // from where it was
+  kNotFlying,          // take-off failed
   kReturnedOnCommand,  // the operator called it back; returned and landed on the platform
   kMotorsStopped,      // the operator stopped the motors
 };
@@ -168,6 +168,12 @@ struct CommandAnswer {
   std::string reason;  // why it was refused, or what it does
 };
 
+// An operator command due at a time of the loop's clock (a command script's line).
+struct TimedCommand {
+  double at = 0.0;  // seconds
+  OperatorCommand command;
+};
+
 // One control tick's answer.
 struct MissionTick {
   VehicleCommand command;  // to send this tick: zero unless a path is followed on good inputs
@@ -191,8 +197,8 @@ class MissionExecutive {
   const std::optional<PlanRequest>& plan_request() const { return plan_request_; }
   // An answer to plan_request(); one to any other request (e.g. past its deadline) is ignored.
   void plan_done(PlanAnswer answer);
-  // An operator command, between two ticks (the next step acts on it).
-  CommandAnswer command(const OperatorCommand& command);
+  // An operator command at `now`, between two ticks (the next step acts on it).
+  CommandAnswer command(const OperatorCommand& command, double now);
 
   // Ended, and nothing left to tell the vehicle (a motor stop goes out with the next step).
   bool finished() const {
@@ -252,11 +258,11 @@ class MissionExecutive {
   std::vector<PlannedWaypoint> flown_;   // hover point to where the UAV is, as planned
   std::size_t keep_ = 0;                 // a retrace or return ends at flown_[keep_]
   bool all_served_ = true;
-  Phase interrupted_ = Phase::kStart;             // what the operator's hold stopped
-  std::optional<MissionLegReport> resume_leg_;    // the rest of the leg it stopped
+  Phase interrupted_ = Phase::kStart;                     // what the operator's hold stopped
+  std::optional<MissionLegReport> resume_leg_;            // the rest of the leg it stopped
   FlightRequest pending_request_ = FlightRequest::kNone;  // made at the next step
-  bool called_back_ = false;                      // the operator's return
-  bool landed_on_command_ = false;                // the operator's land
+  bool called_back_ = false;                              // the operator's return
+  bool landed_on_command_ = false;                        // the operator's land
   std::size_t contacts_ = 0;  // on the tether's planned stack where the UAV last flew
   std::string fault_;
   bool on_fault_ = false;  // finishing after a fault

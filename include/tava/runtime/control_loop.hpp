@@ -6,8 +6,10 @@
 
 #include <cstddef>
 #include <functional>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tava/assist/mission.hpp"
 #include "tava/runtime/bus.hpp"
@@ -20,6 +22,16 @@ namespace tava {
 struct ControlLoopConfig {
   double period = 0.05;       // seconds between ticks: 20 Hz, the follower's rate
   double max_duration = 0.0;  // stop (zero rates sent) after this many seconds; 0: no limit
+  // Operator commands at times of the clock (a script, in time order), each given to the
+  // mission at the first tick at or after its time.
+  std::vector<TimedCommand> commands;
+};
+
+// An operator command and the mission's answer, with when it was given.
+struct AnsweredCommand {
+  double time = 0.0;  // the mission's clock at the tick it was given at
+  OperatorCommand command;
+  CommandAnswer answer;
 };
 
 // One control tick, as published.
@@ -43,17 +55,19 @@ struct MissionLogLine {
 struct LiveBus {
   Topic<ControlTick> ticks;
   Topic<MissionLogLine> log;
+  Topic<AnsweredCommand> answers;
 };
 
-// How late ticks started, seconds.
-struct LoopTiming {
+// How a run went: how late ticks started (seconds), plans, commands.
+struct LoopReport {
   std::size_t ticks = 0;
   double lateness_p50 = 0.0;
   double lateness_p99 = 0.0;
   double lateness_max = 0.0;
-  std::size_t plans = 0;             // plan requests handed to the worker
-  std::size_t plans_cancelled = 0;   // given up by the mission (past its deadline)
-  bool stopped_at_duration = false;  // max_duration ended it, not the mission
+  std::size_t plans = 0;                  // plan requests handed to the worker
+  std::size_t plans_cancelled = 0;        // given up by the mission (past its deadline)
+  bool stopped_at_duration = false;       // max_duration ended it, not the mission
+  std::vector<AnsweredCommand> commands;  // every operator command, in the order given
 };
 
 class ControlLoop {
@@ -65,12 +79,19 @@ class ControlLoop {
   // Runs `mission` until it ends or max_duration passes. `step_world` is called first in each
   // tick and returns the world's time, which the mission then runs on (the simulator steps one
   // telemetry period); empty (hardware): the clock's time. `observer` sees every tick.
-  LoopTiming run(MissionExecutive& mission, const std::function<double()>& step_world = {},
+  LoopReport run(MissionExecutive& mission, const std::function<double()>& step_world = {},
                  const MissionObserver& observer = {});
 
+  // An operator command from any thread (the server's); the loop gives it to the mission before
+  // its next tick and publishes the answer.
+  void post(const OperatorCommand& command);
+
  private:
+  // Gives the mission the commands due by `now`: the script's, then those posted.
+  void give_commands(MissionExecutive& mission, double now, LoopReport& report);
+
   // Hands the mission's request to the worker, takes its answer, cancels a plan given up.
-  void exchange_plans(MissionExecutive& mission, LoopTiming& timing);
+  void exchange_plans(MissionExecutive& mission, LoopReport& timing);
 
   Clock& clock_;
   TetheredVehicle& vehicle_;
@@ -78,6 +99,9 @@ class ControlLoop {
   ControlLoopConfig config_;
   LiveBus* bus_;
   std::optional<std::uint64_t> submitted_;  // the request the worker has
+  std::size_t next_scripted_ = 0;           // in config_.commands
+  std::mutex posted_mutex_;
+  std::vector<OperatorCommand> posted_;
 };
 
 }  // namespace tava

@@ -32,7 +32,8 @@ struct AssistSettings {
   // a seed gives the same flight); above 0, the wall clock at this speed-up (1: real time),
   // planning while the vehicle holds.
   double speed = 0.0;
-  double max_duration = 0.0;  // seconds of the clock after which the run stops; 0: none
+  double max_duration = 0.0;           // seconds of the clock after which the run stops; 0: none
+  std::vector<TimedCommand> commands;  // operator commands at times of the clock
 };
 
 struct AssistResult {
