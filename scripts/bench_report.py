@@ -8,8 +8,10 @@ the design's performance table. Uses Debian's python3-numpy and python3-scipy.
 import argparse
 import datetime
 import json
+import os
 import platform
 import subprocess
+import sys
 import time
 
 # (label, case, fast benchmark, reference benchmark or "scipy-edt", metric, target text,
@@ -133,6 +135,28 @@ def time_tava_plan(tava: str, arguments: list, repeats: int = 3) -> float:
     return best
 
 
+def loop_run(tava: str, scenarios: str, busy_cores: int) -> dict:
+    """The indoor mission in the live loop at real time (`tava run --speed 1`), with
+    `busy_cores` processes spinning beside it (as another build would); its report's `loop`."""
+    burners = [subprocess.Popen([sys.executable, "-c", "while True: pass"])
+               for _ in range(busy_cores)]
+    try:
+        result = subprocess.run(
+            [tava, "--quiet", "run", "--scenario", f"{scenarios}/indoor-mockup.yaml", "--task",
+             "pass-gap", "--task", "grasp-sensor", "--speed", "1"],
+            check=True, capture_output=True, text=True)
+    finally:
+        for burner in burners:
+            burner.kill()
+            burner.wait()
+    report = json.loads(result.stdout)
+    loop = report["loop"]
+    loop["simulated_s"] = report["simulated_s"]
+    loop["plan_ms"] = [plan["timings_ms"]["risk_field"] + plan["timings_ms"]["selection"] +
+                       plan["timings_ms"]["views"] for plan in report["plans"]]
+    return loop
+
+
 def seconds_per_iteration(run: dict) -> float:
     scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[run["time_unit"]]
     return run["real_time"] * scale
@@ -173,6 +197,10 @@ def main() -> None:
         "cli-plan-utility": time_tava_plan(args.tava, indoor),
         "cli-plan-manual": time_tava_plan(args.tava, [*indoor, "--viewpoint", "4.95,2.25,1.55"]),
     }
+
+    cores = os.cpu_count() or 2
+    loops = [("idle", loop_run(args.tava, args.scenarios, 0)),
+             (f"{cores} cores busy", loop_run(args.tava, args.scenarios, cores))]
 
     with open(args.bench, encoding="utf-8") as handle:
         report = json.load(handle)
@@ -244,6 +272,21 @@ def main() -> None:
         lines.append(f"| {label} | {case} | {fast_text} | {reference_text} | {ratio_text} | "
                      f"{target} | {met} |")
 
+    lines += ["", "## The live control loop", "",
+              "The indoor mission (`pass-gap`, then `grasp-sensor`) in the live loop at real time",
+              "(`tava run --speed 1`): 20 Hz ticks, the plans on their own thread, the UAV holding",
+              "meanwhile. Lateness is how long after its due time a tick started (wall clock);",
+              "target: p99 ≤ 2 ms, and no tick held up by a plan (max well below the plan times).",
+              "",
+              "| machine load | ticks | plans (ms each) | lateness p50 | p99 | max | p99 ≤ 2 ms |",
+              "|---|---|---|---|---|---|---|"]
+    for load, loop in loops:
+        plans = ", ".join(f"{ms:.0f}" for ms in loop["plan_ms"])
+        lateness = loop["lateness_ms"]
+        met = "yes" if lateness["p99"] <= 2.0 else "**no**"
+        lines.append(f"| {load} | {loop['ticks']} over {loop['simulated_s']:.1f} s | "
+                     f"{loop['plans']} ({plans}) | {lateness['p50']:.2f} ms | "
+                     f"{lateness['p99']:.2f} ms | {lateness['max']:.2f} ms | {met} |")
     lines += ["", "## All benchmark runs", "", "| benchmark | time per iteration | items/s |",
               "|---|---|---|"]
     for name, run in runs.items():

@@ -14,6 +14,7 @@
 
 #include "cli_common.hpp"
 #include "flight_options.hpp"
+#include "selection_options.hpp"
 #include "tava/core/error.hpp"
 #include "tava/scenario/command_script.hpp"
 #include "tava/session/assist_mission.hpp"
@@ -31,10 +32,11 @@ struct AssistOptions {
   std::string figure;
   std::uint64_t seed = 1;
   double view_hold = MissionConfig{}.view_hold_seconds;
-  double speed = 0.0;     // 0: simulated time, as fast as it runs
-  double duration = 0.0;  // 0: until the mission ends
-  std::string commands;   // a command script; none when empty
-  FlightSettings flight;  // localization, hover wander, tensions, plausibility margin
+  double speed = 0.0;         // 0: simulated time, as fast as it runs
+  double duration = 0.0;      // 0: until the mission ends
+  std::string commands;       // a command script; none when empty
+  SelectionConfig selection;  // --rule, --risk-budget, --pareto
+  FlightSettings flight;      // localization, hover wander, tensions, plausibility margin
 };
 
 // "[TASK=]x,y,z": a manual viewpoint for TASK, or for the first task.
@@ -96,6 +98,7 @@ int run_assist(const AssistOptions& options) {
   settings.figure = !options.figure.empty();
   settings.speed = options.speed;
   settings.max_duration = options.duration;
+  settings.selection = options.selection;
   for (const std::string& task : options.tasks) find_task_or_fail(loaded.scenario, task);
   const PlanningSetup setup(loaded);
   AssistResult result = fly_assist_mission(setup, settings);
@@ -145,6 +148,7 @@ void add_mission_command(CLI::App& app, CommandList& commands, const char* name,
   command->add_option("--fault", options->faults,
                       "inject a fault: lost-telemetry@START:DURATION (seconds; repeatable)");
   add_flight_options(*command, options->flight);
+  add_selection_options(*command, options->selection);
   commands.push_back({command, [options] { return run_assist(*options); }});
 }
 

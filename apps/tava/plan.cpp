@@ -8,6 +8,7 @@
 #include <chrono>
 
 #include "cli_common.hpp"
+#include "selection_options.hpp"
 #include "tava/core/angles.hpp"
 #include "tava/io/path_file.hpp"
 #include "tava/session/plan_baselines.hpp"
@@ -28,6 +29,7 @@ struct PlanOptions {
   std::size_t alternatives = 4;
   double discount = -1.0;
   bool baselines = false;
+  SelectionConfig selection;  // --rule, --risk-budget, --pareto
 };
 
 // The plan's waypoints (the JSON's "path" positions) as a path file, with a header saying
@@ -56,6 +58,7 @@ int run_plan(const PlanOptions& options) {
                          ? setup.default_start()
                          : Vec3(options.start[0], options.start[1], options.start[2]);
   TaskPlannerConfig config;
+  config.selection = options.selection;
   config.selection.alternatives = options.alternatives;
   config.selection.discount = options.discount;
   const TaskViews views =
@@ -65,7 +68,7 @@ int run_plan(const PlanOptions& options) {
                 task, Vec3(options.viewpoint[0], options.viewpoint[1], options.viewpoint[2]),
                 "--viewpoint");
   const TaskPlan plan = setup.plan(start, views, config);
-  nlohmann::json result = plan_json(loaded, setup, task, start, views, plan);
+  nlohmann::json result = plan_json(loaded, setup, task, start, views, plan, config.selection);
   if (options.baselines) {
     result["baselines"] = baselines_json(plan, plan_baselines(setup, plan, config.search));
   }
@@ -117,6 +120,7 @@ void add_plan(CLI::App& app, CommandList& commands) {
   command->add_flag("--baselines", options->baselines,
                     "also plan the shortest and the additive state-risk paths to the chosen "
                     "viewpoint and value them by the same risk");
+  add_selection_options(*command, options->selection);
   commands.push_back({command, [options] { return run_plan(*options); }});
 }
 

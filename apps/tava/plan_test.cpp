@@ -97,6 +97,45 @@ TEST_F(PlanTest, AManualViewpointHasTheRewardOfItsVoxel) {
   }
 }
 
+// By budget: the most rewarding view whose risk is within it, which the Pareto front shows; a
+// budget nothing meets is "no feasible answer".
+TEST_F(PlanTest, ByBudgetTheMostRewardingViewWithinItAsTheParetoFrontShows) {
+  CommandResult result = tava("plan --scenario " + kIndoor + " --task pass-gap --pareto");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const nlohmann::json by_utility = nlohmann::json::parse(result.out);
+  EXPECT_EQ(by_utility["rule"], "utility");
+  const nlohmann::json& front = by_utility["pareto_front"];
+  ASSERT_GE(front.size(), 2U);
+  for (std::size_t n = 1; n < front.size(); ++n) {
+    EXPECT_GT(front[n]["risk"].get<double>(), front[n - 1]["risk"].get<double>());
+    EXPECT_GT(front[n]["reward"].get<double>(), front[n - 1]["reward"].get<double>());
+    EXPECT_GT(front[n]["path_length_m"].get<double>(), 0.0);
+  }
+  // The choice by utility is on the front.
+  bool on_front = false;
+  for (const nlohmann::json& point : front) {
+    on_front = on_front || point["position"] == by_utility["viewpoint"]["position"];
+  }
+  EXPECT_TRUE(on_front);
+
+  const double budget =
+      0.5 * (front[front.size() - 2]["risk"].get<double>() + front.back()["risk"].get<double>());
+  result = tava("plan --scenario " + kIndoor + " --task pass-gap --rule budget --risk-budget " +
+                std::to_string(budget));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const nlohmann::json by_budget = nlohmann::json::parse(result.out);
+  EXPECT_EQ(by_budget["rule"], "budget");
+  EXPECT_NEAR(by_budget["risk_budget"].get<double>(), budget, 1e-6);
+  EXPECT_EQ(by_budget["viewpoint"]["reward"], front[front.size() - 2]["reward"]);
+  EXPECT_LE(by_budget["viewpoint"]["risk"].get<double>(), budget);
+  EXPECT_TRUE(by_budget["pareto_front"].empty());  // not asked for
+
+  result =
+      tava("plan --scenario " + kIndoor + " --task pass-gap --rule budget --risk-budget 0.001");
+  EXPECT_EQ(result.exit_code, 4) << result.err;
+  EXPECT_TRUE(contains(result.err, "within the risk budget 0.001")) << result.err;
+}
+
 TEST_F(PlanTest, OutputFilesThatCannotBeWrittenExitTwo) {
   const std::string nowhere = (work_ / "no-such-folder" / "out").string();
   CommandResult result =

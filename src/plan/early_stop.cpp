@@ -18,6 +18,9 @@ ViewpointEarlyStop::ViewpointEarlyStop(const InflatedMask& free,
                                        const std::vector<ViewpointCandidate>& candidates,
                                        const SelectionConfig& selection)
     : risk_floor_(selection.min_risk),
+      by_budget_(selection.rule == ViewpointRule::kBudget),
+      budget_(selection.risk_budget),
+      front_(selection.pareto_front),
       ranked_(selection.alternatives == std::numeric_limits<std::size_t>::max()
                   ? selection.alternatives
                   : selection.alternatives + 1),
@@ -66,10 +69,13 @@ bool ViewpointEarlyStop::on_settled(std::size_t voxel, double cost) {
     }
   }
   if (next_unsettled_ == by_reward_.size()) return false;  // every reachable candidate is known
-  if (best_.size() < ranked_) return true;
   const double largest_reward = by_reward_[next_unsettled_].first;
-  // A negative reward has a negative utility whatever its risk: bound it by 0.
+  // A candidate of the highest reward not settled: the front is not known yet.
+  if (front_ && !(largest_reward < by_reward_.front().first)) return true;
   const double risk = -std::expm1(-cost) * (1.0 - kRiskRoundingMargin);
+  if (by_budget_) return !(risk > budget_);
+  if (best_.size() < ranked_) return true;
+  // A negative reward has a negative utility whatever its risk: bound it by 0.
   const double bound = largest_reward >= 0.0 ? largest_reward / std::max(risk, risk_floor_) : 0.0;
   return !(bound < best_.top());
 }

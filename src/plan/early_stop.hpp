@@ -3,8 +3,12 @@
 // The search settles voxels in non-decreasing risk, so a candidate not settled yet has risk at
 // least r, the risk just settled: its utility is at most (the largest reward not settled) /
 // max(r, min_risk). Once that bound is below the k-th best utility already settled (k = 1 +
-// alternatives), the ranking select_viewpoints makes is final. Valid only with the reward at the
-// destination; with the reward collected along the path the search runs to the end.
+// alternatives), the ranking select_viewpoints makes is final. By budget, the ranking is final
+// once r exceeds the budget. For the Pareto front, the search goes on until every candidate of
+// the highest reward is settled: any other candidate is then riskier than one of them and no
+// more rewarding, so dominated. Valid only with the reward at the destination, and in the
+// search's risk order (not toward one goal); with the reward collected along the path the
+// search runs to the end.
 #pragma once
 
 #include <cstddef>
@@ -37,6 +41,9 @@ class ViewpointEarlyStop {
 
  private:
   double risk_floor_ = 0.0;  // SelectionConfig::min_risk
+  bool by_budget_ = false;   // ViewpointRule::kBudget
+  double budget_ = 0.0;      // SelectionConfig::risk_budget
+  bool front_ = false;       // SelectionConfig::pareto_front
   std::size_t ranked_ = 1;   // 1 + alternatives: the choices select_viewpoints returns
   bool enabled_ = false;
   std::vector<std::uint8_t> is_candidate_;                 // per voxel

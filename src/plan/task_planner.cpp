@@ -135,8 +135,10 @@ std::vector<ViewpointChoice> search_and_rank(const PlanningWorld& world, const R
       };
     } else {
       search.on_settled = early_stop.hook();
-      // One destination (a manual viewpoint): A* toward it, stopped when it settles.
-      if (candidates.size() == 1 && !search.goal) {
+      // One destination (a manual viewpoint): A* toward it, stopped when it settles. (The
+      // budget's stop needs the search's risk order.)
+      if (candidates.size() == 1 && !search.goal &&
+          config.selection.rule == ViewpointRule::kUtility) {
         search.goal = candidates.front().voxel;
       }
     }
@@ -151,7 +153,17 @@ std::vector<ViewpointChoice> search_and_rank(const PlanningWorld& world, const R
   clock = std::chrono::steady_clock::now();
   std::vector<ViewpointChoice> choices =
       select_viewpoints(field, candidates, reward, config.selection);
+  if (config.selection.pareto_front) {
+    plan.pareto_front = pareto_front(field, candidates, reward, config.selection);
+  }
   plan.selection_ms += milliseconds_since(clock);
+  if (choices.empty() && config.selection.rule == ViewpointRule::kBudget &&
+      !select_viewpoints(field, candidates, reward, SelectionConfig{}).empty()) {
+    throw InfeasibleError(fmt::format(
+        "no viewpoint candidate reachable from ({:.2f}, {:.2f}, {:.2f}) is within the risk "
+        "budget {}: raise the budget, or choose by utility",
+        start.x(), start.y(), start.z(), config.selection.risk_budget));
+  }
   if (choices.empty()) {
     const std::string none = fmt::format(
         "none of the {} viewpoint candidates is reachable from ({:.2f}, {:.2f}, {:.2f})",

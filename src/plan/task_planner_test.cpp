@@ -127,6 +127,16 @@ Comparison expect_plan_as_full_field(const TestWorld& world, const Vec3& start,
     expect_same_choice(plan.alternatives[n], expected[n + 1],
                        label + " alternative " + std::to_string(n));
   }
+  if (config.selection.pareto_front) {
+    const std::vector<ViewpointChoice> front =
+        pareto_front(full, candidates, reward, config.selection);
+    EXPECT_EQ(plan.pareto_front.size(), front.size()) << label;
+    for (std::size_t n = 0; n < std::min(front.size(), plan.pareto_front.size()); ++n) {
+      expect_same_choice(plan.pareto_front[n], front[n], label + " front " + std::to_string(n));
+    }
+  } else {
+    EXPECT_TRUE(plan.pareto_front.empty()) << label;
+  }
   return comparison;
 }
 
@@ -168,6 +178,84 @@ TEST(TaskPlanner, EarlyStopGivesTheFullFieldsChoicesOnRandomGrids) {
     stopped_early += result.planned_expanded < result.full_expanded ? 1 : 0;
   }
   EXPECT_GE(stopped_early, 6U);
+}
+
+// By budget, and with the Pareto front, the early stop still gives the full field's choices and
+// front; the front is the full field's (no candidate off it beats one on it on both counts).
+TEST(TaskPlanner, BudgetAndParetoFrontAreTheFullFieldsOnRandomGrids) {
+  auto rng = make_rng(53);
+  std::size_t stopped_early = 0;
+  std::size_t fronts = 0;
+  for (int trial = 0; trial < 16; ++trial) {
+    TestWorld world = random_world(Index3(9, 7, 3), 20, rng);
+    const Vec3 start = world.map.geometry().center(Index3::Zero());
+    world.map.set(std::size_t{0}, kFreeSpace);
+    world.free.blocked[0] = 0;
+    world.reel = start;
+    const std::vector<ViewpointCandidate> candidates =
+        random_candidates(world, start, trial % 4 == 0 ? 1 : 25, rng);
+    const ScalarField reward{world.map.geometry(),
+                             std::vector<float>(world.map.geometry().voxel_count(), 0.5F)};
+    TaskPlannerConfig config;
+    config.selection.alternatives = static_cast<std::size_t>(trial % 3);
+    config.selection.rule = trial % 2 == 0 ? ViewpointRule::kBudget : ViewpointRule::kUtility;
+    config.selection.risk_budget = 0.1 + 0.1 * static_cast<double>(trial % 5);
+    config.selection.pareto_front = trial % 3 != 2;
+    const Comparison result = expect_plan_as_full_field(world, start, candidates, reward, config,
+                                                        "trial " + std::to_string(trial));
+    stopped_early += result.planned_expanded < result.full_expanded ? 1 : 0;
+    fronts += config.selection.pareto_front ? 1 : 0;
+  }
+  EXPECT_GE(stopped_early, 4U);
+  EXPECT_GE(fronts, 8U);
+}
+
+TEST(ViewpointSelection, ByBudgetTheHighestRewardWithinItAndTheFrontByRisk) {
+  // Three candidates on a straight corridor of rising risk: rewards 0.5, 0.9, 0.7.
+  TestWorld world;
+  world.map = VoxelMap(make_grid_geometry(Vec3::Zero(), Vec3(4.0, 0.4, 0.4), 0.4));
+  world.radius = 0.1;
+  VisibilityConfig visibility;
+  visibility.ray_count = 8;
+  visibility.threads = 1;
+  world.compute_fields(visibility);
+  const GridGeometry& geometry = world.map.geometry();
+  std::vector<ViewpointCandidate> candidates;
+  for (const auto& [x, value] : {std::pair{2, 0.5}, std::pair{5, 0.9}, std::pair{8, 0.7}}) {
+    ViewpointCandidate candidate;
+    candidate.voxel = Index3(x, 0, 0);
+    candidate.position = geometry.center(candidate.voxel);
+    candidate.reward = value;
+    candidate.viewpoint_id = std::to_string(x);
+    candidates.push_back(candidate);
+  }
+  const RiskStepCosts costs(world.model, world.distance, world.visibility, world.radius);
+  const Vec3 start = geometry.center(Index3::Zero());
+  const RiskField field = compute_risk_field(world.map, world.free, start, start, costs);
+  const ScalarField none{geometry, std::vector<float>(geometry.voxel_count(), 0.0F)};
+  const double risk_2 = *field.risk_at(Index3(2, 0, 0));
+  const double risk_5 = *field.risk_at(Index3(5, 0, 0));
+  ASSERT_LT(risk_2, risk_5);
+  SelectionConfig budget;
+  budget.rule = ViewpointRule::kBudget;
+  budget.risk_budget = 0.5 * (risk_2 + risk_5);  // admits only the nearest
+  std::vector<ViewpointChoice> chosen = select_viewpoints(field, candidates, none, budget);
+  ASSERT_EQ(chosen.size(), 1U);
+  EXPECT_EQ(chosen[0].candidate.viewpoint_id, "2");
+  budget.risk_budget = 1.0;  // admits all: the highest reward first
+  chosen = select_viewpoints(field, candidates, none, budget);
+  ASSERT_EQ(chosen.size(), 3U);
+  EXPECT_EQ(chosen[0].candidate.viewpoint_id, "5");
+  EXPECT_EQ(chosen[1].candidate.viewpoint_id, "8");
+  budget.risk_budget = 0.5 * risk_2;
+  EXPECT_TRUE(select_viewpoints(field, candidates, none, budget).empty());
+  // The front: 2 (least risk), then 5 (more reward); 8 is riskier than 5 and less rewarding.
+  const std::vector<ViewpointChoice> front = pareto_front(field, candidates, none);
+  ASSERT_EQ(front.size(), 2U);
+  EXPECT_EQ(front[0].candidate.viewpoint_id, "2");
+  EXPECT_EQ(front[1].candidate.viewpoint_id, "5");
+  EXPECT_LT(front[0].risk, front[1].risk);
+  EXPECT_LT(front[0].reward, front[1].reward);
 }
 
 TEST(TaskPlanner, RewardAlongThePathSearchesTheWholeField) {

@@ -135,7 +135,7 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
   const LoadedMap& loaded = setup.loaded();
   const Scenario& scenario = loaded.scenario;
   for (const std::string& task : settings.tasks) find_task_or_fail(scenario, task);
-  ScenarioPlanner planner(setup, settings.viewpoints);
+  ScenarioPlanner planner(setup, settings.viewpoints, settings.selection);
 
   const Vec3 reel = scenario.ugv.reel_position();
   TetheredUavSim sim(loaded.map, reel, scenario.uav.body_radius, scenario.uav.max_tether_length,

@@ -8,6 +8,14 @@ nlohmann::json json_of(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
 namespace {
 
+double path_length(const std::vector<FieldState>& path) {
+  double length = 0.0;
+  for (std::size_t n = 1; n < path.size(); ++n) {
+    length += (path[n].position - path[n - 1].position).norm();
+  }
+  return length;
+}
+
 nlohmann::json choice_json(const ViewpointChoice& choice) {
   return {{"position", json_of(choice.candidate.position)},
           {"reward", choice.reward},
@@ -16,13 +24,15 @@ nlohmann::json choice_json(const ViewpointChoice& choice) {
           {"viewpoint", choice.candidate.viewpoint_id},
           {"manifold", choice.candidate.manifold_rank},
           {"distance_to_task_m", choice.candidate.distance_to_task},
-          {"states", choice.path.size()}};
+          {"states", choice.path.size()},
+          {"path_length_m", path_length(choice.path)}};
 }
 
 }  // namespace
 
 nlohmann::json plan_json(const LoadedMap& loaded, const PlanningSetup& setup, const TaskSpec& task,
-                         const Vec3& start, const TaskViews& views, const TaskPlan& plan) {
+                         const Vec3& start, const TaskViews& views, const TaskPlan& plan,
+                         const SelectionConfig& selection) {
   nlohmann::json waypoints = nlohmann::json::array();
   for (std::size_t n = 0; n < plan.contacts.waypoints.size(); ++n) {
     const PlannedWaypoint& waypoint = plan.contacts.waypoints[n];
@@ -40,6 +50,8 @@ nlohmann::json plan_json(const LoadedMap& loaded, const PlanningSetup& setup, co
                          {"state_risk", plan.breakdown.states[n].state_risk},
                          {"element_risk", plan.breakdown.states[n].element_risk}});
   }
+  nlohmann::json front = nlohmann::json::array();
+  for (const ViewpointChoice& choice : plan.pareto_front) front.push_back(choice_json(choice));
   nlohmann::json alternatives = nlohmann::json::array();
   for (const ViewpointChoice& choice : plan.alternatives) {
     alternatives.push_back(choice_json(choice));
@@ -65,6 +77,11 @@ nlohmann::json plan_json(const LoadedMap& loaded, const PlanningSetup& setup, co
       {"wrap_margin_m", plan.wrap_margin},
       {"candidates", views.quality.candidates.size()},
       {"alternatives", alternatives},
+      {"rule", to_string(selection.rule)},
+      {"risk_budget", selection.rule == ViewpointRule::kBudget
+                          ? nlohmann::json(selection.risk_budget)
+                          : nlohmann::json(nullptr)},
+      {"pareto_front", front},
       {"search",
        {{"expanded_states", plan.expanded_states}, {"reached_voxels", plan.reached_voxels}}},
       {"timings_ms",

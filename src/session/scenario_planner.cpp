@@ -9,8 +9,9 @@
 namespace tava {
 
 ScenarioPlanner::ScenarioPlanner(const PlanningSetup& setup,
-                                 const std::map<std::string, Vec3>& manual)
-    : setup_(setup) {
+                                 const std::map<std::string, Vec3>& manual,
+                                 const SelectionConfig& selection)
+    : setup_(setup), selection_(selection) {
   for (const auto& [name, viewpoint] : manual) {
     const TaskSpec& task = find_task_or_fail(setup.loaded().scenario, name);
     views_.emplace(name,
@@ -23,6 +24,7 @@ MissionRoute ScenarioPlanner::plan_to(const std::string& task_name, const Vec3& 
   const TaskSpec& task = find_task_or_fail(setup_.loaded().scenario, task_name);
   const TaskViews& views = views_of(task);
   TaskPlannerConfig config;
+  config.selection = selection_;
   config.search.stop = &stop;
   const auto stopped = [] { return InfeasibleError("planning stopped before it finished"); };
   TaskPlan plan;
@@ -33,7 +35,7 @@ MissionRoute ScenarioPlanner::plan_to(const std::string& task_name, const Vec3& 
     throw;
   }
   if (stop.load()) throw stopped();
-  plans_.push_back(plan_json(setup_.loaded(), setup_, task, from, views, plan));
+  plans_.push_back(plan_json(setup_.loaded(), setup_, task, from, views, plan, selection_));
   MissionRoute route;
   route.waypoints = plan.contacts.waypoints;
   route.viewpoint = plan.best.candidate.position;

@@ -49,9 +49,12 @@ struct TaskPlannerConfig {
 struct TaskPlan {
   ViewpointChoice best;                       // the chosen viewpoint and its min-risk path
   std::vector<ViewpointChoice> alternatives;  // runners-up, best first
-  ContactPlan contacts;                       // the path's waypoints with their contact stacks
-  PathRisk breakdown;                         // per state, per element
-  std::vector<std::string> element_names;     // the breakdown's columns
+  // The candidates' reward-risk Pareto front, by increasing risk (SelectionConfig::pareto_front;
+  // empty otherwise).
+  std::vector<ViewpointChoice> pareto_front;
+  ContactPlan contacts;                    // the path's waypoints with their contact stacks
+  PathRisk breakdown;                      // per state, per element
+  std::vector<std::string> element_names;  // the breakdown's columns
   // Of the search, which stops once no candidate it has not settled can enter the ranking
   // (reward at the destination): the choices are the full field's, the counts smaller.
   std::size_t expanded_states = 0;

@@ -34,6 +34,7 @@ struct AssistSettings {
   double speed = 0.0;
   double max_duration = 0.0;           // seconds of the clock after which the run stops; 0: none
   std::vector<TimedCommand> commands;  // operator commands at times of the clock
+  SelectionConfig selection;           // how each task's viewpoint is chosen
 };
 
 struct AssistResult {

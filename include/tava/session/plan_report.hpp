@@ -15,6 +15,7 @@ nlohmann::json json_of(const Vec3& v);
 // The plan's JSON (docs/formats.md, "tava plan"): viewpoint, path with contacts, risk,
 // reward, utility, breakdown, alternatives, search statistics and timings.
 nlohmann::json plan_json(const LoadedMap& loaded, const PlanningSetup& setup, const TaskSpec& task,
-                         const Vec3& start, const TaskViews& views, const TaskPlan& plan);
+                         const Vec3& start, const TaskViews& views, const TaskPlan& plan,
+                         const SelectionConfig& selection);
 
 }  // namespace tava

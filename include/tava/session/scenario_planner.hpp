@@ -16,9 +16,12 @@ class ScenarioPlanner final : public MissionPlanner {
  public:
   // `manual`: a viewpoint per task, flown to instead of the best by utility. Checked here,
   // before anything flies: InputError when a task is not the scenario's, or its viewpoint lies
-  // outside the map or within the UAV's radius of an obstacle. `setup` must outlive this.
+  // outside the map or within the UAV's radius of an obstacle. `selection`: how the other
+  // tasks' viewpoints are chosen (rule, budget, Pareto front, runners-up). `setup` must outlive
+  // this.
   explicit ScenarioPlanner(const PlanningSetup& setup,
-                           const std::map<std::string, Vec3>& manual = {});
+                           const std::map<std::string, Vec3>& manual = {},
+                           const SelectionConfig& selection = {});
 
   // plan_task from `from` over the task's views; InfeasibleError when there is no safe route.
   // `stop` ends the search at its next settled voxel (InfeasibleError "planning stopped"). One
@@ -33,6 +36,7 @@ class ScenarioPlanner final : public MissionPlanner {
   const TaskViews& views_of(const TaskSpec& task);
 
   const PlanningSetup& setup_;
+  SelectionConfig selection_;
   std::map<std::string, TaskViews> views_;
   nlohmann::json plans_ = nlohmann::json::array();
 };
