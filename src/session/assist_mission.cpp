@@ -142,7 +142,10 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
                      scenario.uav.rate_limits(),
                      sim_config_for(scenario, settings.seed, settings.flight, true));
   FaultInjectingVehicle vehicle(sim, settings.outages);
-  const MissionConfig config = mission_config_for(setup, settings.flight, settings.view_hold);
+  MissionConfig config = mission_config_for(setup, settings.flight, settings.view_hold);
+  // The deadline bounds the planner's work, which takes wall time: on a clock `speed` times
+  // faster it is that many clock seconds.
+  if (settings.speed > 0.0) config.plan_deadline *= settings.speed;
   const double radius = scenario.uav.radius;
 
   std::vector<LegRecord> records;

@@ -59,8 +59,9 @@ struct MissionConfig {
   // The clearance at a point, metres (e.g. from the distance field); empty: no such fault.
   std::function<double(const Vec3&)> clearance_at;
   // A plan not answered within this is given up (the task is skipped, as one without a safe
-  // route; a late answer is ignored), seconds of the loop's clock.
-  double plan_deadline = 10.0;
+  // route; a late answer is ignored), seconds of the loop's clock. About 3x the slowest plan
+  // of the shipped missions (2.13 s: indoor, the paper's grasp-sensor view, with contacts).
+  double plan_deadline = 6.5;
 };
 
 // A plan the mission waits for: the route to the best viewpoint of `task` from `from`, where
