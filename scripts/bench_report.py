@@ -135,11 +135,18 @@ def time_tava_plan(tava: str, arguments: list, repeats: int = 3) -> float:
     return best
 
 
+def cpu_times() -> list:
+    """The machine's CPU time counters (/proc/stat: user, nice, system, idle, ..., steal)."""
+    with open("/proc/stat", encoding="utf-8") as handle:
+        return [int(field) for field in handle.readline().split()[1:]]
+
+
 def loop_run(tava: str, scenarios: str, busy_cores: int) -> dict:
     """The indoor mission in the live loop at real time (`tava run --speed 1`), with
     `busy_cores` processes spinning beside it (as another build would); its report's `loop`."""
     burners = [subprocess.Popen([sys.executable, "-c", "while True: pass"])
                for _ in range(busy_cores)]
+    before = cpu_times()
     try:
         result = subprocess.run(
             [tava, "--quiet", "run", "--scenario", f"{scenarios}/indoor-mockup.yaml", "--task",
@@ -149,8 +156,11 @@ def loop_run(tava: str, scenarios: str, busy_cores: int) -> dict:
         for burner in burners:
             burner.kill()
             burner.wait()
+    after = cpu_times()
     report = json.loads(result.stdout)
     loop = report["loop"]
+    spent = [b - a for a, b in zip(before, after)]
+    loop["steal"] = spent[7] / max(sum(spent), 1) if len(spent) > 7 else 0.0
     loop["simulated_s"] = report["simulated_s"]
     loop["plan_ms"] = [plan["timings_ms"]["risk_field"] + plan["timings_ms"]["selection"] +
                        plan["timings_ms"]["views"] for plan in report["plans"]]
@@ -199,8 +209,9 @@ def main() -> None:
     }
 
     cores = os.cpu_count() or 2
-    loops = [("idle", loop_run(args.tava, args.scenarios, 0)),
-             (f"{cores} cores busy", loop_run(args.tava, args.scenarios, cores))]
+    loops = [("idle", loop_run(args.tava, args.scenarios, 0))]
+    for busy in sorted({max(cores - 1, 1), cores}):
+        loops.append((f"{busy} of {cores} cores busy", loop_run(args.tava, args.scenarios, busy)))
 
     with open(args.bench, encoding="utf-8") as handle:
         report = json.load(handle)
@@ -277,14 +288,20 @@ def main() -> None:
               "(`tava run --speed 1`): 20 Hz ticks, the plans on their own thread, the UAV holding",
               "meanwhile. Lateness is how long after its due time a tick started (wall clock);",
               "target: p99 ≤ 2 ms, and no tick held up by a plan (max well below the plan times).",
+              "Busy cores spin in other processes, as another build would; the loop's thread runs at",
+              "SCHED_FIFO where the system allows it (`realtime`). The steal column is the share of",
+              "CPU time the hypervisor took from this machine meanwhile (/proc/stat): time no",
+              "priority inside the machine can win back.",
               "",
-              "| machine load | ticks | plans (ms each) | lateness p50 | p99 | max | p99 ≤ 2 ms |",
-              "|---|---|---|---|---|---|---|"]
+              "| machine load | realtime | steal | ticks | plans (ms each) | lateness p50 | p99 | max "
+              "| p99 ≤ 2 ms |",
+              "|---|---|---|---|---|---|---|---|---|"]
     for load, loop in loops:
         plans = ", ".join(f"{ms:.0f}" for ms in loop["plan_ms"])
         lateness = loop["lateness_ms"]
         met = "yes" if lateness["p99"] <= 2.0 else "**no**"
-        lines.append(f"| {load} | {loop['ticks']} over {loop['simulated_s']:.1f} s | "
+        lines.append(f"| {load} | {'yes' if loop['realtime'] else 'no'} | "
+                     f"{100.0 * loop['steal']:.1f} % | {loop['ticks']} over {loop['simulated_s']:.1f} s | "
                      f"{loop['plans']} ({plans}) | {lateness['p50']:.2f} ms | "
                      f"{lateness['p99']:.2f} ms | {lateness['max']:.2f} ms | {met} |")
     lines += ["", "## All benchmark runs", "", "| benchmark | time per iteration | items/s |",

@@ -343,28 +343,37 @@ MissionReport fly_to_the_end(Flight& flight, MissionExecutive& mission, MissionP
   return mission.report();
 }
 
-TEST(OperatorCommands, HoldStopsTheLegOnZeroRatesAndGoFinishesIt) {
+// A mission to "north" flown until it is well into its transit, for the commands to act on.
+struct NorthInTransit {
   Flight flight;
-  FixedRoutes planner(
-      {{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8), Vec3(-1.0, 2.5, 1.8)}}});
-  MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
-                           {"north"});
-  fly_until(flight, mission, planner, kInTransit);
-  ASSERT_FALSE(mission.finished());
-  const CommandAnswer held = mission.command({OperatorCommandKind::kHold}, flight.sim.time());
+  FixedRoutes planner{
+      {{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8), Vec3(-1.0, 2.5, 1.8)}}}};
+  MissionExecutive mission{
+      flight.sim.limits(), flight.sim.telemetry_period(), flight.config, {"north"}};
+  NorthInTransit() { fly_until(flight, mission, planner, kInTransit); }
+  CommandAnswer command(OperatorCommandKind kind, bool confirmed = false) {
+    return mission.command({kind, confirmed}, flight.sim.time());
+  }
+  MissionTick tick() { return tava::tick(flight.sim, mission); }
+  MissionReport to_the_end() { return fly_to_the_end(flight, mission, planner); }
+};
+
+TEST(OperatorCommands, HoldStopsTheLegOnZeroRatesAndGoFinishesIt) {
+  NorthInTransit run;
+  ASSERT_FALSE(run.mission.finished());
+  const CommandAnswer held = run.command(OperatorCommandKind::kHold);
   EXPECT_TRUE(held.accepted) << held.reason;
-  const Vec3 there = flight.sim.true_position();
-  const double until = flight.sim.time() + 3.0;
-  while (flight.sim.time() < until) {
-    const MissionTick out = tick(flight.sim, mission);
+  const Vec3 there = run.flight.sim.true_position();
+  const double until = run.flight.sim.time() + 3.0;
+  while (run.flight.sim.time() < until) {
+    const MissionTick out = run.tick();
     EXPECT_TRUE(holds_still(out.command));
     EXPECT_EQ(out.leg, kNoLeg);
   }
-  EXPECT_LT((flight.sim.true_position() - there).norm(), 0.3);  // the lag and the wander only
-  EXPECT_TRUE(mission.command({OperatorCommandKind::kHold}, flight.sim.time())
-                  .accepted);  // holding already
-  EXPECT_TRUE(mission.command({OperatorCommandKind::kGo}, flight.sim.time()).accepted);
-  const MissionReport report = fly_to_the_end(flight, mission, planner);
+  EXPECT_LT((run.flight.sim.true_position() - there).norm(), 0.3);  // the lag and wander only
+  EXPECT_TRUE(run.command(OperatorCommandKind::kHold).accepted);    // holding already
+  EXPECT_TRUE(run.command(OperatorCommandKind::kGo).accepted);
+  const MissionReport report = run.to_the_end();
   EXPECT_EQ(report.outcome, MissionOutcome::kCompleted) << report.reason;
   EXPECT_EQ(report.tasks_served, std::vector<std::string>{"north"});
   ASSERT_EQ(report.legs.size(), 3U);
@@ -429,27 +438,21 @@ TEST(OperatorCommands, CommandsItCannotTakeAreRefusedAndChangeNothing) {
 }
 
 TEST(OperatorCommands, AnEmergencyStopIsLatchedUntilCleared) {
-  Flight flight;
-  FixedRoutes planner(
-      {{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8), Vec3(-1.0, 2.5, 1.8)}}});
-  MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
-                           {"north"});
-  fly_until(flight, mission, planner, kInTransit);
-  EXPECT_TRUE(mission.command({OperatorCommandKind::kEmergencyStop}, flight.sim.time()).accepted);
+  NorthInTransit run;
+  EXPECT_TRUE(run.command(OperatorCommandKind::kEmergencyStop).accepted);
   for (const OperatorCommandKind kind :
        {OperatorCommandKind::kGo, OperatorCommandKind::kHold, OperatorCommandKind::kReturn,
         OperatorCommandKind::kLand}) {
-    const CommandAnswer answer = mission.command({kind}, flight.sim.time());
+    const CommandAnswer answer = run.command(kind);
     EXPECT_FALSE(answer.accepted) << to_string(kind);
     EXPECT_NE(answer.reason.find("clear it first"), std::string::npos) << answer.reason;
   }
-  const double until = flight.sim.time() + 2.0;
-  while (flight.sim.time() < until) EXPECT_TRUE(holds_still(tick(flight.sim, mission).command));
-  EXPECT_TRUE(
-      mission.command({OperatorCommandKind::kClearEmergencyStop}, flight.sim.time()).accepted);
-  EXPECT_TRUE(holds_still(tick(flight.sim, mission).command));  // still holding
-  EXPECT_TRUE(mission.command({OperatorCommandKind::kGo}, flight.sim.time()).accepted);
-  const MissionReport report = fly_to_the_end(flight, mission, planner);
+  const double until = run.flight.sim.time() + 2.0;
+  while (run.flight.sim.time() < until) EXPECT_TRUE(holds_still(run.tick().command));
+  EXPECT_TRUE(run.command(OperatorCommandKind::kClearEmergencyStop).accepted);
+  EXPECT_TRUE(holds_still(run.tick().command));  // still holding
+  EXPECT_TRUE(run.command(OperatorCommandKind::kGo).accepted);
+  const MissionReport report = run.to_the_end();
   EXPECT_EQ(report.outcome, MissionOutcome::kCompleted) << report.reason;
   EXPECT_EQ(report.tasks_served, std::vector<std::string>{"north"});
 }
@@ -475,14 +478,9 @@ TEST(OperatorCommands, LandingIsRefusedWhileTheTetherWrapsAContact) {
 }
 
 TEST(OperatorCommands, LandFromWhereItIsWithAStraightTether) {
-  Flight flight;
-  FixedRoutes planner(
-      {{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8), Vec3(-1.0, 2.5, 1.8)}}});
-  MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
-                           {"north"});
-  fly_until(flight, mission, planner, kInTransit);
-  EXPECT_TRUE(mission.command({OperatorCommandKind::kLand}, flight.sim.time()).accepted);
-  const MissionReport report = fly_to_the_end(flight, mission, planner);
+  NorthInTransit run;
+  EXPECT_TRUE(run.command(OperatorCommandKind::kLand).accepted);
+  const MissionReport report = run.to_the_end();
   EXPECT_EQ(report.outcome, MissionOutcome::kLandedInPlace) << report.reason;
   EXPECT_NE(report.reason.find("operator"), std::string::npos);
   EXPECT_TRUE(report.landed);
@@ -490,20 +488,16 @@ TEST(OperatorCommands, LandFromWhereItIsWithAStraightTether) {
 }
 
 TEST(OperatorCommands, AConfirmedMotorStopStopsTheMotorsAtTheNextTick) {
-  Flight flight;
-  FixedRoutes planner({{"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8)}}});
-  MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
-                           {"north"});
-  fly_until(flight, mission, planner, kInTransit);
-  EXPECT_TRUE(mission.command({OperatorCommandKind::kMotorStop, true}, flight.sim.time()).accepted);
-  EXPECT_FALSE(mission.finished());  // until the request has gone out
-  const MissionTick out = tick(flight.sim, mission);
-  EXPECT_TRUE(mission.finished());
+  NorthInTransit run;
+  EXPECT_TRUE(run.command(OperatorCommandKind::kMotorStop, true).accepted);
+  EXPECT_FALSE(run.mission.finished());  // until the request has gone out
+  const MissionTick out = run.tick();
+  EXPECT_TRUE(run.mission.finished());
   EXPECT_EQ(out.request, FlightRequest::kMotorStop);
   EXPECT_TRUE(holds_still(out.command));
-  flight.sim.advance();
-  EXPECT_EQ(flight.sim.state(), FlightState::kMotorsStopped);
-  EXPECT_EQ(mission.report().outcome, MissionOutcome::kMotorsStopped);
+  run.flight.sim.advance();
+  EXPECT_EQ(run.flight.sim.state(), FlightState::kMotorsStopped);
+  EXPECT_EQ(run.mission.report().outcome, MissionOutcome::kMotorsStopped);
 }
 
 // A vehicle that never leaves the platform.

@@ -155,26 +155,41 @@ TestWorld random_world(const Index3& dims, int pillars, Rng& rng) {
   return world;
 }
 
+// A random grid with the reel at its first voxel, `count` random candidates and a uniform
+// reward field.
+struct RandomTrial {
+  TestWorld world;
+  Vec3 start = Vec3::Zero();
+  std::vector<ViewpointCandidate> candidates;
+  ScalarField reward;
+};
+RandomTrial random_trial(std::size_t count, Rng& rng) {
+  RandomTrial trial;
+  trial.world = random_world(Index3(9, 7, 3), 20, rng);
+  trial.start = trial.world.map.geometry().center(Index3::Zero());
+  trial.world.map.set(std::size_t{0}, kFreeSpace);
+  trial.world.free.blocked[0] = 0;
+  trial.world.reel = trial.start;
+  trial.candidates = random_candidates(trial.world, trial.start, count, rng);
+  const GridGeometry& geometry = trial.world.map.geometry();
+  trial.reward = {geometry, std::vector<float>(geometry.voxel_count(), 0.5F)};
+  return trial;
+}
+
 TEST(TaskPlanner, EarlyStopGivesTheFullFieldsChoicesOnRandomGrids) {
   auto rng = make_rng(41);
   std::size_t stopped_early = 0;
   for (int trial = 0; trial < 12; ++trial) {
-    TestWorld world = random_world(Index3(9, 7, 3), 20, rng);
-    const Vec3 start = world.map.geometry().center(Index3::Zero());
-    world.map.set(std::size_t{0}, kFreeSpace);
-    world.free.blocked[0] = 0;
-    world.reel = start;
-    const std::vector<ViewpointCandidate> candidates =
-        random_candidates(world, start, trial % 3 == 0 ? 3 : 25, rng);
-    const ScalarField reward{world.map.geometry(),
-                             std::vector<float>(world.map.geometry().voxel_count(), 0.5F)};
+    const RandomTrial random = random_trial(trial % 3 == 0 ? 3 : 25, rng);
+    const TestWorld& world = random.world;
     TaskPlannerConfig config;
     config.selection.alternatives = static_cast<std::size_t>(trial % 5);
     // Some trials floor the risk high, so near candidates tie on utility and rank by risk.
     config.selection.min_risk = trial % 4 == 1 ? 0.2 : 1e-6;
     config.search.max_risk = trial % 3 == 2 ? 0.4 : 0.999;
-    const Comparison result = expect_plan_as_full_field(world, start, candidates, reward, config,
-                                                        "trial " + std::to_string(trial));
+    const Comparison result =
+        expect_plan_as_full_field(world, random.start, random.candidates, random.reward, config,
+                                  "trial " + std::to_string(trial));
     stopped_early += result.planned_expanded < result.full_expanded ? 1 : 0;
   }
   EXPECT_GE(stopped_early, 6U);
@@ -187,22 +202,16 @@ TEST(TaskPlanner, BudgetAndParetoFrontAreTheFullFieldsOnRandomGrids) {
   std::size_t stopped_early = 0;
   std::size_t fronts = 0;
   for (int trial = 0; trial < 16; ++trial) {
-    TestWorld world = random_world(Index3(9, 7, 3), 20, rng);
-    const Vec3 start = world.map.geometry().center(Index3::Zero());
-    world.map.set(std::size_t{0}, kFreeSpace);
-    world.free.blocked[0] = 0;
-    world.reel = start;
-    const std::vector<ViewpointCandidate> candidates =
-        random_candidates(world, start, trial % 4 == 0 ? 1 : 25, rng);
-    const ScalarField reward{world.map.geometry(),
-                             std::vector<float>(world.map.geometry().voxel_count(), 0.5F)};
+    const RandomTrial random = random_trial(trial % 4 == 0 ? 1 : 25, rng);
+    const TestWorld& world = random.world;
     TaskPlannerConfig config;
     config.selection.alternatives = static_cast<std::size_t>(trial % 3);
     config.selection.rule = trial % 2 == 0 ? ViewpointRule::kBudget : ViewpointRule::kUtility;
     config.selection.risk_budget = 0.1 + 0.1 * static_cast<double>(trial % 5);
     config.selection.pareto_front = trial % 3 != 2;
-    const Comparison result = expect_plan_as_full_field(world, start, candidates, reward, config,
-                                                        "trial " + std::to_string(trial));
+    const Comparison result =
+        expect_plan_as_full_field(world, random.start, random.candidates, random.reward, config,
+                                  "trial " + std::to_string(trial));
     stopped_early += result.planned_expanded < result.full_expanded ? 1 : 0;
     fronts += config.selection.pareto_front ? 1 : 0;
   }

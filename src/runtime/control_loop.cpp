@@ -1,5 +1,9 @@
 #include "tava/runtime/control_loop.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <utility>
 #include <vector>
@@ -7,6 +11,32 @@
 namespace tava {
 
 namespace {
+
+// Runs the calling thread at SCHED_FIFO `priority` until destroyed, where the system allows it.
+class RealtimePriority {
+ public:
+  explicit RealtimePriority(int priority) {
+    if (priority <= 0 || pthread_getschedparam(pthread_self(), &policy_, &param_) != 0) return;
+    sched_param wanted{};
+    wanted.sched_priority = priority;
+    active_ = pthread_setschedparam(pthread_self(), SCHED_FIFO, &wanted) == 0;
+    if (!active_) {
+      spdlog::info("the control loop runs at normal priority (SCHED_FIFO {} not allowed here)",
+                   priority);
+    }
+  }
+  ~RealtimePriority() {
+    if (active_) pthread_setschedparam(pthread_self(), policy_, &param_);
+  }
+  RealtimePriority(const RealtimePriority&) = delete;
+  RealtimePriority& operator=(const RealtimePriority&) = delete;
+  bool active() const { return active_; }
+
+ private:
+  int policy_ = SCHED_OTHER;
+  sched_param param_{};
+  bool active_ = false;
+};
 
 // The value below which `fraction` of `sorted` lies (nearest rank).
 double quantile(const std::vector<double>& sorted, double fraction) {
@@ -69,6 +99,9 @@ void ControlLoop::give_commands(MissionExecutive& mission, double now, LoopRepor
 LoopReport ControlLoop::run(MissionExecutive& mission, const std::function<double()>& step_world,
                             const MissionObserver& observer) {
   LoopReport report;
+  // Only on the wall clock does a tick's start matter; simulated time waits for it anyway.
+  const RealtimePriority priority(clock_.simulated() ? 0 : config_.realtime_priority);
+  report.realtime = priority.active();
   std::vector<double> lateness;
   std::size_t logged = 0;
   const double start = clock_.now();

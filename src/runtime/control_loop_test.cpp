@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "assist/mission_test_support.hpp"
+#include "runtime/runtime_test_support.hpp"
 #include "tava/assist/stepped_flight.hpp"
 
 namespace tava {
@@ -24,13 +25,9 @@ class SlowRoutes final : public MissionPlanner {
   explicit SlowRoutes(double seconds) : routes_(kRoutes), seconds_(seconds) {}
   MissionRoute plan_to(const std::string& task, const Vec3& from,
                        const std::atomic<bool>& stop) override {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds_);
-    while (std::chrono::steady_clock::now() < end) {
-      if (stop.load()) {
-        ++stopped;
-        throw InfeasibleError("stopped");
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (test_support::wait_unless_stopped(seconds_, stop)) {
+      ++stopped;
+      throw InfeasibleError("stopped");
     }
     return routes_.plan_to(task, from, stop);
   }
@@ -60,10 +57,7 @@ TEST(ControlLoop, InSimulatedTimeItFliesTheSameMissionAsTheBatchLoop) {
   const auto ticks = bus.ticks.subscribe(100000);
   const auto log = bus.log.subscribe(1000);
   ControlLoop loop(clock, live.sim, worker, ControlLoopConfig{}, &bus);
-  const LoopReport timing = loop.run(mission, [&live] {
-    live.sim.advance();
-    return live.sim.time();
-  });
+  const LoopReport timing = loop.run(mission, test_support::stepping(live.sim));
   const MissionReport& report = mission.report();
   EXPECT_EQ(report.outcome, MissionOutcome::kCompleted) << report.reason;
   ASSERT_EQ(report.log.size(), expected.log.size());
@@ -89,10 +83,7 @@ TEST(ControlLoop, OnTheWallClockTicksGoOnWhilePlanning) {
   LiveBus bus;
   const auto ticks = bus.ticks.subscribe(100000);
   ControlLoop loop(clock, flight.sim, worker, ControlLoopConfig{}, &bus);
-  const LoopReport timing = loop.run(mission, [&flight] {
-    flight.sim.advance();
-    return flight.sim.time();
-  });
+  const LoopReport timing = loop.run(mission, test_support::stepping(flight.sim));
   EXPECT_EQ(mission.report().outcome, MissionOutcome::kCompleted) << mission.report().reason;
   // Between take-off and the transit: 4 s of ticks at 20 Hz, every one on zero rates.
   const double hovering = mission.report().log.at(1).time;
@@ -120,10 +111,7 @@ TEST(ControlLoop, APlanPastItsDeadlineIsStopped) {
   PlanningWorker worker(planner);
   ControlLoop loop(clock, flight.sim, worker, ControlLoopConfig{});
   const auto start = std::chrono::steady_clock::now();
-  const LoopReport timing = loop.run(mission, [&flight] {
-    flight.sim.advance();
-    return flight.sim.time();
-  });
+  const LoopReport timing = loop.run(mission, test_support::stepping(flight.sim));
   const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
   EXPECT_LT(wall.count(), 10.0);  // it did not wait the 30 s out
   EXPECT_EQ(timing.plans_cancelled, 1U);
@@ -143,10 +131,7 @@ TEST(ControlLoop, StopsOnZeroRatesAtItsDuration) {
   ControlLoopConfig config;
   config.max_duration = 8.0;
   ControlLoop loop(clock, flight.sim, worker, config);
-  const LoopReport timing = loop.run(mission, [&flight] {
-    flight.sim.advance();
-    return flight.sim.time();
-  });
+  const LoopReport timing = loop.run(mission, test_support::stepping(flight.sim));
   EXPECT_TRUE(timing.stopped_at_duration);
   EXPECT_FALSE(mission.finished());
   EXPECT_EQ(timing.ticks, 160U);
@@ -168,18 +153,14 @@ TEST(ControlLoop, ScriptedAndPostedCommandsReachTheMission) {
   config.commands = {{6.0, {OperatorCommandKind::kHold}}, {9.0, {OperatorCommandKind::kGo}}};
   ControlLoop loop(clock, flight.sim, worker, config, &bus);
   bool posted = false;
-  const LoopReport report = loop.run(
-      mission,
-      [&flight] {
-        flight.sim.advance();
-        return flight.sim.time();
-      },
-      [&](std::size_t, const Telemetry& telemetry, const FollowerStatus&) {
-        if (!posted && telemetry.time >= 15.0) {
-          loop.post({OperatorCommandKind::kReturn});
-          posted = true;
-        }
-      });
+  const LoopReport report =
+      loop.run(mission, test_support::stepping(flight.sim),
+               [&](std::size_t, const Telemetry& telemetry, const FollowerStatus&) {
+                 if (!posted && telemetry.time >= 15.0) {
+                   loop.post({OperatorCommandKind::kReturn});
+                   posted = true;
+                 }
+               });
   ASSERT_EQ(report.commands.size(), 3U);
   EXPECT_NEAR(report.commands[0].time, 6.0, 1e-9);
   EXPECT_NEAR(report.commands[1].time, 9.0, 1e-9);

@@ -7,6 +7,7 @@
 #include <string>
 #include <thread>
 
+#include "runtime/runtime_test_support.hpp"
 #include "tava/core/error.hpp"
 
 namespace tava {
@@ -20,13 +21,9 @@ class SlowPlanner final : public MissionPlanner {
   MissionRoute plan_to(const std::string& task, const Vec3& from,
                        const std::atomic<bool>& stop) override {
     ++started;
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds_);
-    while (std::chrono::steady_clock::now() < end) {
-      if (stop.load()) {
-        ++stopped;
-        throw InfeasibleError("stopped");
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (test_support::wait_unless_stopped(seconds_, stop)) {
+      ++stopped;
+      throw InfeasibleError("stopped");
     }
     if (task == "fail") throw std::runtime_error("the map is gone");
     if (task == "none") throw InfeasibleError("no safe route");

@@ -270,6 +270,7 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
       {"loop",
        {{"clock", settings.speed > 0.0 ? "wall" : "simulated"},
         {"speed", settings.speed},
+        {"realtime", timing.realtime},
         {"ticks", timing.ticks},
         {"plans", timing.plans},
         {"plans_cancelled", timing.plans_cancelled},

@@ -25,6 +25,9 @@ struct ControlLoopConfig {
   // Operator commands at times of the clock (a script, in time order), each given to the
   // mission at the first tick at or after its time.
   std::vector<TimedCommand> commands;
+  // SCHED_FIFO priority of the loop's thread while it runs, where the system allows it
+  // (CAP_SYS_NICE): other work on a busy machine then cannot delay a tick. 0: leave it.
+  int realtime_priority = 20;
 };
 
 // An operator command and the mission's answer, with when it was given.
@@ -67,6 +70,7 @@ struct LoopReport {
   std::size_t plans = 0;                  // plan requests handed to the worker
   std::size_t plans_cancelled = 0;        // given up by the mission (past its deadline)
   bool stopped_at_duration = false;       // max_duration ended it, not the mission
+  bool realtime = false;                  // the loop ran at realtime_priority
   std::vector<AnsweredCommand> commands;  // every operator command, in the order given
 };
 
