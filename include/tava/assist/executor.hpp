@@ -38,10 +38,10 @@ struct ExecutorConfig {
 };
 
 enum class ExecutionOutcome {
-  kCompleted,  // every waypoint reached (and the hold, if any, done)
-  kAborted,    // inputs stayed bad, or the vehicle rejected a command
-  kTimedOut,   // the path took longer than path_timeout
-  kNotFlying,  // the vehicle was not in a state to fly (e.g. take-off failed)
+  kCompleted,    // every waypoint reached (and the hold, if any, done)
+  kAborted,      // inputs stayed bad, or the vehicle rejected a command
+  kTimedOut,     // the path took longer than path_timeout
+  kNotFlying,    // the vehicle was not in a state to fly (e.g. take-off failed)
   kInterrupted,  // the operator stopped it (Executor::interrupt)
 };
 const char* to_string(ExecutionOutcome outcome);
