@@ -63,6 +63,9 @@ add_executable(tava_cli ${TAVA_APP_SOURCES})
 set_target_properties(tava_cli PROPERTIES OUTPUT_NAME tava)
 target_link_libraries(tava_cli PRIVATE tava tava_warnings CLI11::CLI11 nlohmann_json::nlohmann_json
                                        fmt::fmt spdlog::spdlog)
+# Headers every unit of a target includes, compiled once per target: CLI11 alone takes 12 s per
+# unit at -O3 and GoogleTest 3 s, and the build with make test must fit CI's 15 minutes.
+target_precompile_headers(tava_cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <spdlog/spdlog.h>)
 
 # Tests: one GoogleTest executable per module, from src/<module>/*_test.cpp.
 enable_testing()
@@ -84,6 +87,7 @@ foreach(module_dir ${TAVA_MODULE_DIRS})
                         nlohmann_json::nlohmann_json yaml-cpp ${OCTOMAP_LIBRARIES})
   target_compile_definitions(tava_${module}_test PRIVATE
     TAVA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  target_precompile_headers(tava_${module}_test PRIVATE <gtest/gtest.h>)
   gtest_discover_tests(tava_${module}_test WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
                        DISCOVERY_TIMEOUT 60)
 endforeach()
@@ -97,6 +101,7 @@ target_link_libraries(tava_cli_test PRIVATE tava tava_warnings GTest::gtest_main
 target_compile_definitions(tava_cli_test PRIVATE
   TAVA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   TAVA_CLI_PATH="$<TARGET_FILE:tava_cli>")
+target_precompile_headers(tava_cli_test PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
 add_dependencies(tava_cli_test tava_cli)
 gtest_discover_tests(tava_cli_test WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
                      DISCOVERY_TIMEOUT 60)

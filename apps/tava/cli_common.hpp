@@ -12,7 +12,7 @@
 #include "tava/core/stopwatch.hpp"
 #include "tava/render/map_picture.hpp"
 #include "tava/session/loaded_map.hpp"
-#include "tava/session/plan_report.hpp"
+#include "tava/session/json_of.hpp"
 
 namespace tava::cli {
 

@@ -60,13 +60,6 @@ void PlanningWorker::wait() const {
   changed_.wait(lock, [this] { return !job_ && !working_; });
 }
 
-std::optional<std::uint64_t> PlanningWorker::working_on() const {
-  const std::lock_guard<std::mutex> lock(mutex_);
-  if (job_) return job_->id;
-  if (working_ && current_) return current_;
-  return std::nullopt;
-}
-
 void PlanningWorker::run() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
@@ -77,7 +70,6 @@ void PlanningWorker::run() {
     working_ = true;
     cancelled_ = false;
     stop_ = false;
-    current_ = request.id;
     lock.unlock();
     PlanAnswer answer;
     try {
@@ -90,7 +82,6 @@ void PlanningWorker::run() {
     }
     lock.lock();
     working_ = false;
-    current_.reset();
     if (!cancelled_) answer_ = std::move(answer);
     cancelled_ = false;
     changed_.notify_all();

@@ -124,7 +124,8 @@ MissionConfig mission_config_for(const PlanningSetup& setup, const FlightSetting
   const double radius = scenario.uav.radius;
   config.clearance_at = [&distance, radius](const Vec3& point) {
     const std::optional<Index3> voxel = distance.geometry.voxel_containing(point);
-    if (!voxel) return std::numeric_limits<double>::infinity();  // outside: the rule above
+    // Outside the map nothing is near; the executor's plausibility rule judges such estimates.
+    if (!voxel) return std::numeric_limits<double>::infinity();
     return static_cast<double>(distance.at(*voxel)) - 0.5 * distance.geometry.resolution - radius;
   };
   return config;

@@ -4,7 +4,6 @@
 
 #include <atomic>
 #include <condition_variable>
-#include <cstdint>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -32,8 +31,6 @@ class PlanningWorker {
   bool busy() const;
   // Blocks until the worker is not busy: for simulated time, where the clock waits for plans.
   void wait() const;
-  // The id of the request under way, if any.
-  std::optional<std::uint64_t> working_on() const;
 
  private:
   void run();
@@ -47,7 +44,6 @@ class PlanningWorker {
   bool cancelled_ = false;            // drop the answer of the plan under way
   std::atomic<bool> stop_{false};     // the planner's stop flag for the plan under way
   bool stopping_ = false;
-  std::optional<std::uint64_t> current_;  // the id of the request inside plan_to
   std::thread thread_;                    // last: it starts once the state above exists
 };
 

@@ -3,14 +3,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tava/core/types.hpp"
 #include "tava/plan/task_planner.hpp"
+#include "tava/session/json_of.hpp"
 #include "tava/session/planning_setup.hpp"
 
 namespace tava {
-
-// A point or vector as a JSON array [x, y, z].
-nlohmann::json json_of(const Vec3& v);
 
 // The plan's JSON (docs/formats.md, "tava plan"): viewpoint, path with contacts, risk,
 // reward, utility, breakdown, alternatives, search statistics and timings.
