@@ -11,8 +11,8 @@
 #include "tava/core/error.hpp"
 #include "tava/core/stopwatch.hpp"
 #include "tava/render/map_picture.hpp"
-#include "tava/session/loaded_map.hpp"
 #include "tava/session/json_of.hpp"
+#include "tava/session/loaded_map.hpp"
 
 namespace tava::cli {
 
