@@ -44,7 +44,7 @@ class PlanningWorker {
   bool cancelled_ = false;            // drop the answer of the plan under way
   std::atomic<bool> stop_{false};     // the planner's stop flag for the plan under way
   bool stopping_ = false;
-  std::thread thread_;                    // last: it starts once the state above exists
+  std::thread thread_;  // last: it starts once the state above exists
 };
 
 }  // namespace tava
