@@ -6,11 +6,19 @@ option(TAVA_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(TAVA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TAVA_BUILD_BENCH "Build the Google Benchmark suite in bench/" ON)
 option(TAVA_BUILD_FUZZ "Build libFuzzer targets in fuzz/ (needs clang)" OFF)
+option(TAVA_UNITY_BUILD "Compile each target's units in batches of 8 (make lint turns it off)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Batches: at -O3 every unit pays again for the inline code of CLI11, nlohmann/json, spdlog and
+# GoogleTest (12-18 s each on CI's cores); in batches of 8 the build with make test fits CI's
+# 15 minutes. Each unit's file-local names must therefore be unique within its target.
+if(TAVA_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -63,9 +71,6 @@ add_executable(tava_cli ${TAVA_APP_SOURCES})
 set_target_properties(tava_cli PROPERTIES OUTPUT_NAME tava)
 target_link_libraries(tava_cli PRIVATE tava tava_warnings CLI11::CLI11 nlohmann_json::nlohmann_json
                                        fmt::fmt spdlog::spdlog)
-# Headers every unit of a target includes, compiled once per target: CLI11 alone takes 12 s per
-# unit at -O3 and GoogleTest 3 s, and the build with make test must fit CI's 15 minutes.
-target_precompile_headers(tava_cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <spdlog/spdlog.h>)
 
 # Tests: one GoogleTest executable per module, from src/<module>/*_test.cpp.
 enable_testing()
@@ -87,7 +92,6 @@ foreach(module_dir ${TAVA_MODULE_DIRS})
                         nlohmann_json::nlohmann_json yaml-cpp ${OCTOMAP_LIBRARIES})
   target_compile_definitions(tava_${module}_test PRIVATE
     TAVA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-  target_precompile_headers(tava_${module}_test PRIVATE <gtest/gtest.h>)
   gtest_discover_tests(tava_${module}_test WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
                        DISCOVERY_TIMEOUT 60)
 endforeach()
@@ -101,7 +105,6 @@ target_link_libraries(tava_cli_test PRIVATE tava tava_warnings GTest::gtest_main
 target_compile_definitions(tava_cli_test PRIVATE
   TAVA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   TAVA_CLI_PATH="$<TARGET_FILE:tava_cli>")
-target_precompile_headers(tava_cli_test PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
 add_dependencies(tava_cli_test tava_cli)
 gtest_discover_tests(tava_cli_test WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
                      DISCOVERY_TIMEOUT 60)
@@ -134,7 +137,8 @@ if(TAVA_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   file(GLOB TAVA_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
   if(TAVA_BENCH_SOURCES)
-    add_executable(tava_bench ${TAVA_BENCH_SOURCES})
+    # Built by make bench only: benchmarks are not part of make build or make test.
+    add_executable(tava_bench EXCLUDE_FROM_ALL ${TAVA_BENCH_SOURCES})
     target_include_directories(tava_bench PRIVATE src)
     target_link_libraries(tava_bench PRIVATE tava tava_warnings benchmark::benchmark
                           nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)

@@ -3,6 +3,7 @@
 BUILD       ?= build
 ASAN_BUILD  ?= build-asan
 FUZZ_BUILD  ?= build-fuzz
+LINT_BUILD  ?= build-lint
 JOBS        ?= $(shell nproc)
 GENERATOR   := -G Ninja
 PYTHON      := /usr/bin/python3
@@ -64,6 +65,7 @@ demo: build
 
 # Benchmarks (not tests): writes docs/performance.md, each kernel beside its reference.
 bench: build
+	@cmake --build $(BUILD) -j$(JOBS) --target tava_bench
 	@mkdir -p $(DEMO_OUT)
 	@TAVA_BENCH_EDT_GRID=$(DEMO_OUT)/edt-grid.npy \
 	  TAVA_BENCH_LINKAGE_SAMPLES=$(DEMO_OUT)/linkage-samples.npy $(BUILD)/tava_bench \
@@ -89,12 +91,15 @@ format: setup
 format-check: setup
 	@clang-format --dry-run --Werror $(SOURCES)
 
-lint: build
-	@run-clang-tidy -quiet -p $(BUILD) -j$(JOBS) '$(CURDIR)/(src|apps|bench)/.*\.cpp$$'
+# clang-tidy reads each unit as written, so its compile commands come from a build without
+# batches (configured only, never built).
+lint: setup
+	@cmake -S . -B $(LINT_BUILD) $(GENERATOR) -DCMAKE_BUILD_TYPE=Release -DTAVA_UNITY_BUILD=OFF >/dev/null
+	@run-clang-tidy -quiet -p $(LINT_BUILD) -j$(JOBS) '$(CURDIR)/(src|apps|bench)/.*\.cpp$$'
 
 # Each libFuzzer target for FUZZ_SECONDS (default 30) over its seed corpus.
 fuzz: setup
 	@FUZZ_BUILD=$(FUZZ_BUILD) scripts/fuzz
 
 clean:
-	@rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) $(DEMO_OUT)
+	@rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) $(LINT_BUILD) $(DEMO_OUT)

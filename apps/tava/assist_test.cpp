@@ -9,15 +9,15 @@
 
 namespace {
 
+using tava::cli_test::kSource;
+
 using tava::cli_test::CliTest;
 using tava::cli_test::CommandResult;
 using tava::cli_test::read_file;
 
-const std::string kSource = TAVA_SOURCE_DIR;
-
 // A 0.2 m room with a pillar the tether may wrap and a crate it may not, two tasks, and the
 // shipped viewpoint study: the planner runs in milliseconds.
-std::string room(double tether_length = 8.0) {
+std::string assist_room(double tether_length = 8.0) {
   const std::string study = kSource + "/data/viewpoint-study";
   return "name: assist-room\n"
          "map:\n"
@@ -45,7 +45,7 @@ std::string room(double tether_length = 8.0) {
 // On the wall clock (here 50 times real time) the same mission flies with plans on their own
 // thread; the report says how late the ticks ran. --duration stops it with the UAV holding.
 TEST_F(CliTest, AssistFliesOnTheWallClockAndStopsAtItsDuration) {
-  const std::string scenario = write("room.yaml", room()).string();
+  const std::string scenario = write("room.yaml", assist_room()).string();
   CommandResult result =
       tava("assist --scenario " + scenario +
            " --task inspect --viewpoint inspect=2.0,1.0,1.2 --hold 1 --speed 50");
@@ -73,7 +73,7 @@ TEST_F(CliTest, AssistFliesOnTheWallClockAndStopsAtItsDuration) {
 // `tava run` is the live system without a network: here in simulated time (--speed 0), driven
 // by a command script whose answers the report keeps. A bad script flies nothing.
 TEST_F(CliTest, RunFollowsACommandScriptAndRefusesABadOne) {
-  const std::string scenario = write("room.yaml", room()).string();
+  const std::string scenario = write("room.yaml", assist_room()).string();
   const std::string script = write("commands.yaml",
                                    "commands:\n"
                                    "  - {at: 1, command: hold}\n"
@@ -107,7 +107,7 @@ TEST_F(CliTest, RunFollowsACommandScriptAndRefusesABadOne) {
 }
 
 TEST_F(CliTest, AssistServesATaskSequenceThenReturnsAndLands) {
-  const std::string scenario = write("room.yaml", room()).string();
+  const std::string scenario = write("room.yaml", assist_room()).string();
   const std::string figure = (work_ / "mission.svg").string();
   const std::string command = "assist --scenario " + scenario +
                               " --task inspect --task lift --viewpoint lift=3.4,1.2,1.4 --hold 2 "
@@ -150,7 +150,7 @@ TEST_F(CliTest, AssistServesATaskSequenceThenReturnsAndLands) {
 TEST_F(CliTest, AMissionThatTouchesAnObstacleIsUnsafeWhateverTheExecutiveMadeOfIt) {
   // Hover wander of 0.3 m per axis beside the pillar, with 0.2 m between the airframe and the
   // flight tolerance: the airframe touches it.
-  const std::string scenario = write("room.yaml", room()).string();
+  const std::string scenario = write("room.yaml", assist_room()).string();
   const CommandResult result = tava("assist --scenario " + scenario +
                                     " --task inspect --viewpoint 2.9,2.0,1.4 --hold 3 "
                                     "--hover-wander 0.3 --seed 1");
@@ -174,7 +174,7 @@ TEST_F(CliTest, AMissionThatTouchesAnObstacleIsUnsafeWhateverTheExecutiveMadeOfI
 }
 
 TEST_F(CliTest, AssistReturnsAndLandsWhenTelemetryIsLost) {
-  const std::string scenario = write("room.yaml", room()).string();
+  const std::string scenario = write("room.yaml", assist_room()).string();
   const CommandResult result = tava("assist --scenario " + scenario +
                                     " --task lift --viewpoint 3.4,1.2,1.4 --hold 2 --fault "
                                     "lost-telemetry@6:5");
@@ -190,7 +190,7 @@ TEST_F(CliTest, AssistReturnsAndLandsWhenTelemetryIsLost) {
 }
 
 TEST_F(CliTest, AssistErrors) {
-  const std::string scenario = write("room.yaml", room()).string();
+  const std::string scenario = write("room.yaml", assist_room()).string();
   const std::string base = "assist --scenario " + scenario + " --task inspect";
   // Bad input (exit 3): an unknown task, a viewpoint off the map or inside an obstacle.
   const CommandResult unknown = tava("assist --scenario " + scenario + " --task fly-away");
@@ -210,7 +210,7 @@ TEST_F(CliTest, AssistErrors) {
   EXPECT_EQ(tava(base + " --fault gremlins@5:1").exit_code, 2);
   EXPECT_EQ(tava("assist --scenario " + scenario).exit_code, 2);
   // No safe plan (exit 4): the viewpoint is beyond the tether's reach; the UAV stays home.
-  const std::string short_tether = write("short.yaml", room(1.5)).string();
+  const std::string short_tether = write("short.yaml", assist_room(1.5)).string();
   const CommandResult unreachable =
       tava("assist --scenario " + short_tether + " --task lift --viewpoint 3.4,1.2,1.4");
   EXPECT_EQ(unreachable.exit_code, 4) << unreachable.err;

@@ -15,6 +15,14 @@ namespace tava::cli_test {
 
 namespace fs = std::filesystem;
 
+// The repository's root, where the shipped scenarios and data are.
+inline const std::string kSource = TAVA_SOURCE_DIR;
+inline const std::string kIndoor = kSource + "/scenarios/indoor-mockup.yaml";
+
+inline bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
 struct CommandResult {
   int exit_code = -1;
   std::string out;

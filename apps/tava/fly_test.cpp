@@ -9,11 +9,12 @@
 
 namespace {
 
+using tava::cli_test::kSource;
+
 using tava::cli_test::CliTest;
 using tava::cli_test::CommandResult;
 using tava::cli_test::read_file;
 
-const std::string kSource = TAVA_SOURCE_DIR;
 const std::string kLab = kSource + "/scenarios/motion-lab.yaml";
 
 // A tether twice as taut as the prior: the free-body estimate finds it, and the two-ended

@@ -14,11 +14,9 @@ namespace {
 using tava::cli_test::CliTest;
 using tava::cli_test::CommandResult;
 
-const std::string kSource = TAVA_SOURCE_DIR;
-
 // A small room with one pillar and the shipped viewpoint study: the planner runs in
 // milliseconds.
-std::string room() {
+std::string baseline_room() {
   return tava::cli_test::pillar_room(
       "baseline-room", "",
       "  - {name: inspect, affordance: reachability, point: [3.2, 1.5, 0.3], heading_deg: 180}\n"
@@ -30,7 +28,7 @@ std::string room() {
 // proves exactness for locale and action terms). In this room the formal plans to both tasks'
 // viewpoints have no contact (checked below), so neither baseline can find a less risky path there.
 TEST_F(CliTest, BaselinesAreNoSaferThanTheFormalPlan) {
-  const std::string scenario = write("room.yaml", room()).string();
+  const std::string scenario = write("room.yaml", baseline_room()).string();
   for (const std::string task : {"inspect", "behind"}) {
     SCOPED_TRACE(task);
     const CommandResult result =
@@ -71,7 +69,7 @@ TEST_F(CliTest, BaselinesAreNoSaferThanTheFormalPlan) {
 // `tava risk eval` values a path as the planner values its own: on the planned path it gives
 // the plan's risk and per-state breakdown.
 TEST_F(CliTest, RiskEvalOfThePlannedPathIsThePlansRisk) {
-  const std::string scenario = write("room.yaml", room()).string();
+  const std::string scenario = write("room.yaml", baseline_room()).string();
   const CommandResult planned = tava("plan --scenario " + scenario + " --task inspect");
   ASSERT_EQ(planned.exit_code, 0) << planned.err;
   const nlohmann::json plan = nlohmann::json::parse(planned.out);

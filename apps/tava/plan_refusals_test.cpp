@@ -10,10 +10,10 @@
 
 namespace {
 
+using tava::cli_test::kSource;
+
 using tava::cli_test::CliTest;
 using tava::cli_test::CommandResult;
-
-const std::string kSource = TAVA_SOURCE_DIR;
 
 TEST_F(CliTest, AStartTheReelDoesNotSeeIsRefusedWithTheReason) {
   const CommandResult result =

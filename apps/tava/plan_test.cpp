@@ -13,15 +13,12 @@
 
 namespace {
 
+using tava::cli_test::contains;
+using tava::cli_test::kIndoor;
+
 using tava::cli_test::CliTest;
 using tava::cli_test::CommandResult;
 using tava::cli_test::read_file;
-
-const std::string kIndoor = std::string(TAVA_SOURCE_DIR) + "/scenarios/indoor-mockup.yaml";
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 std::vector<tava::Vec3> positions_of(const nlohmann::json& plan) {
   std::vector<tava::Vec3> positions;

@@ -9,13 +9,11 @@
 
 namespace {
 
+using tava::cli_test::contains;
+
 using tava::cli_test::CliTest;
 using tava::cli_test::CommandResult;
 using tava::cli_test::read_file;
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 // A room with a pillar the tether may wrap and a crate it may not; 0.2 m voxels, so the
 // fields take milliseconds.

@@ -9,20 +9,18 @@
 
 namespace {
 
+using tava::cli_test::contains;
+using tava::cli_test::kIndoor;
+using tava::cli_test::kSource;
+
 using tava::cli_test::CliTest;
 using tava::cli_test::CommandResult;
 using tava::cli_test::read_file;
 
-const std::string kSource = TAVA_SOURCE_DIR;
 const std::string kColumn = kSource + "/scenarios/iros-column.yaml";
-const std::string kIndoor = kSource + "/scenarios/indoor-mockup.yaml";
 
 std::string shipped_path(const std::string& name) {
   return kSource + "/scenarios/paths/iros-column/" + name + ".txt";
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 class TetherContactsTest : public CliTest {

@@ -8,11 +8,11 @@
 
 namespace {
 
+using tava::cli_test::kIndoor;
+
 using tava::cli_test::CliTest;
 using tava::cli_test::CommandResult;
 using tava::cli_test::read_file;
-
-const std::string kIndoor = std::string(TAVA_SOURCE_DIR) + "/scenarios/indoor-mockup.yaml";
 
 TEST_F(CliTest, ViewpointsRanksFreeVisibleViewsOfATask) {
   const std::string figure = (work_ / "reward.svg").string();

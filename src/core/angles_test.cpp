@@ -5,12 +5,13 @@
 #include <cmath>
 #include <random>
 
+#include "core/test_constants.hpp"
 #include "tava/core/random.hpp"
 
 namespace tava {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test_support::kPi;
 
 TEST(Angles, WrapIntoHalfOpenInterval) {
   EXPECT_DOUBLE_EQ(wrap_angle(0.0), 0.0);

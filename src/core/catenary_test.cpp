@@ -8,13 +8,14 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/test_constants.hpp"
 #include "tava/core/angles.hpp"
 #include "tava/core/random.hpp"
 
 namespace tava {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test_support::kPi;
 
 // The slow reference: the vertex by bisection on y(D) = h, the arc as a fine polyline, the
 // far slope by a central difference. It shares no formula with catenary_span beyond the

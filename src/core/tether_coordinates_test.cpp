@@ -6,12 +6,13 @@
 #include <numbers>
 #include <random>
 
+#include "core/test_constants.hpp"
 #include "tava/core/random.hpp"
 
 namespace tava {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test_support::kPi;
 
 TEST(TetherCoordinates, AxesMapAsTheDesignSays) {
   // +x: azimuth 0, elevation 0; +y: azimuth +90 deg; +z: elevation +90 deg.

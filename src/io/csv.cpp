@@ -12,11 +12,11 @@
 namespace tava {
 namespace {
 
-bool is_blank(char c) { return c == ' ' || c == '\t'; }
+bool is_field_blank(char c) { return c == ' ' || c == '\t'; }
 
-std::string_view trimmed(std::string_view text) {
-  while (!text.empty() && is_blank(text.front())) text.remove_prefix(1);
-  while (!text.empty() && is_blank(text.back())) text.remove_suffix(1);
+std::string_view trimmed_field(std::string_view text) {
+  while (!text.empty() && is_field_blank(text.front())) text.remove_prefix(1);
+  while (!text.empty() && is_field_blank(text.back())) text.remove_suffix(1);
   return text;
 }
 
@@ -35,7 +35,7 @@ std::size_t split_record(const TextLine& line, const LineReader& reader, NameOf 
       reader.fail(line.number, "row has more than " + std::to_string(max_fields) +
                                    " fields, the header has " + std::to_string(max_fields));
     }
-    while (position < text.size() && is_blank(text[position])) ++position;
+    while (position < text.size() && is_field_blank(text[position])) ++position;
     if (position < text.size() && text[position] == '"') {
       ++position;
       while (true) {
@@ -54,13 +54,13 @@ std::size_t split_record(const TextLine& line, const LineReader& reader, NameOf 
         }
         break;
       }
-      while (position < text.size() && is_blank(text[position])) ++position;
+      while (position < text.size() && is_field_blank(text[position])) ++position;
       if (position < text.size() && text[position] != ',') {
         reader.fail(line.number, name_of(count) + ": text after the closing quote");
       }
     } else {
       const std::size_t comma = std::min(text.find(',', position), text.size());
-      const std::string_view field = trimmed(text.substr(position, comma - position));
+      const std::string_view field = trimmed_field(text.substr(position, comma - position));
       if (field.find('"') != std::string_view::npos) {
         reader.fail(line.number, name_of(count) + ": '\"' inside an unquoted field " +
                                      quoted(field) + " (quote the whole field)");
@@ -185,7 +185,7 @@ CsvTable read_csv(const std::string& path, std::size_t max_bytes) {
 std::string csv_field(std::string_view text) {
   // An empty field is quoted too, so a one-column row of it is not a skipped blank line.
   const bool needs_quotes = text.empty() || text.find_first_of(",\"") != std::string_view::npos ||
-                            is_blank(text.front()) || is_blank(text.back());
+                            is_field_blank(text.front()) || is_field_blank(text.back());
   if (!needs_quotes) return std::string(text);
   std::string field = "\"";
   for (const char c : text) {

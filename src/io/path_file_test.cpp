@@ -16,7 +16,7 @@ namespace tava {
 namespace {
 
 // The message of the InputError that parsing `text` raises, or "" when it parses.
-std::string error_of(const std::string& text) {
+std::string path_file_error(const std::string& text) {
   try {
     parse_path(text, "p.txt");
   } catch (const InputError& error) {
@@ -69,20 +69,21 @@ TEST(PathFile, RoundTripsEveryDouble) {
 }
 
 TEST(PathFile, RefusesWhatIsNotThreeFiniteNumbers) {
-  EXPECT_TRUE(contains(error_of("1 2 3\n1 2 abc\n"), "p.txt:2: z: not a number: 'abc'"));
-  EXPECT_TRUE(contains(error_of("1 2 3\nnan 2 3\n"), "p.txt:2: x: not a finite number"));
-  EXPECT_TRUE(contains(error_of("1 2 3\n1 -inf 3\n"), "p.txt:2: y: not a finite number"));
-  EXPECT_TRUE(contains(error_of("1 2 3\n1 2 1e999\n"), "p.txt:2: z: not a number"));
-  EXPECT_TRUE(contains(error_of("1,2,3\n4 5 6\n"), "p.txt:1: a waypoint is three numbers"));
-  EXPECT_TRUE(contains(error_of("1 2 3\n4 5\n"), "p.txt:2:"));
-  EXPECT_TRUE(contains(error_of("1 2 3\n4 5 6 0.01 0.01 0.01\n"), "has 6 values (a path file"));
+  EXPECT_TRUE(contains(path_file_error("1 2 3\n1 2 abc\n"), "p.txt:2: z: not a number: 'abc'"));
+  EXPECT_TRUE(contains(path_file_error("1 2 3\nnan 2 3\n"), "p.txt:2: x: not a finite number"));
+  EXPECT_TRUE(contains(path_file_error("1 2 3\n1 -inf 3\n"), "p.txt:2: y: not a finite number"));
+  EXPECT_TRUE(contains(path_file_error("1 2 3\n1 2 1e999\n"), "p.txt:2: z: not a number"));
+  EXPECT_TRUE(contains(path_file_error("1,2,3\n4 5 6\n"), "p.txt:1: a waypoint is three numbers"));
+  EXPECT_TRUE(contains(path_file_error("1 2 3\n4 5\n"), "p.txt:2:"));
+  EXPECT_TRUE(
+      contains(path_file_error("1 2 3\n4 5 6 0.01 0.01 0.01\n"), "has 6 values (a path file"));
   const std::string with_nul("1 2 3\n1 2 3\0\n", 13);
-  EXPECT_TRUE(contains(error_of(with_nul), "p.txt:2: NUL byte"));
+  EXPECT_TRUE(contains(path_file_error(with_nul), "p.txt:2: NUL byte"));
 }
 
 TEST(PathFile, NeedsAWaypointAndTakesOne) {
-  EXPECT_TRUE(contains(error_of(""), "p.txt: no waypoints"));
-  EXPECT_TRUE(contains(error_of("# only\n\n  \n"), "p.txt: no waypoints"));
+  EXPECT_TRUE(contains(path_file_error(""), "p.txt: no waypoints"));
+  EXPECT_TRUE(contains(path_file_error("# only\n\n  \n"), "p.txt: no waypoints"));
   // One waypoint is a path: the UAV flies there from the reel and holds.
   const PathFile single = parse_path("# hold here\n\n1 2 3 # the view\n", "p.txt");
   ASSERT_EQ(single.waypoints.size(), 1U);

@@ -141,7 +141,7 @@ Comparison expect_plan_as_full_field(const TestWorld& world, const Vec3& start,
 }
 
 // A grid at 0.4 m (the risk model's calibration step) with random pillars.
-TestWorld random_world(const Index3& dims, int pillars, Rng& rng) {
+TestWorld random_test_world(const Index3& dims, int pillars, Rng& rng) {
   TestWorld world;
   world.map = VoxelMap(make_grid_geometry(Vec3::Zero(), dims.cast<double>() * 0.4, 0.4));
   const ObjectId pillar = world.map.add_object({"pillar", {90, 90, 90}, true});
@@ -165,7 +165,7 @@ struct RandomTrial {
 };
 RandomTrial random_trial(std::size_t count, Rng& rng) {
   RandomTrial trial;
-  trial.world = random_world(Index3(9, 7, 3), 20, rng);
+  trial.world = random_test_world(Index3(9, 7, 3), 20, rng);
   trial.start = trial.world.map.geometry().center(Index3::Zero());
   trial.world.map.set(std::size_t{0}, kFreeSpace);
   trial.world.free.blocked[0] = 0;
@@ -269,7 +269,7 @@ TEST(ViewpointSelection, ByBudgetTheHighestRewardWithinItAndTheFrontByRisk) {
 
 TEST(TaskPlanner, RewardAlongThePathSearchesTheWholeField) {
   auto rng = make_rng(43);
-  TestWorld world = random_world(Index3(9, 7, 3), 20, rng);
+  TestWorld world = random_test_world(Index3(9, 7, 3), 20, rng);
   const Vec3 start = world.map.geometry().center(Index3::Zero());
   world.map.set(std::size_t{0}, kFreeSpace);
   world.free.blocked[0] = 0;

@@ -14,8 +14,8 @@
 namespace tava {
 namespace {
 
-constexpr double kMargin = 40.0;
-constexpr double kTitleHeight = 30.0;
+constexpr double kMapMargin = 40.0;
+constexpr double kMapTitleHeight = 30.0;
 constexpr double kSideWidth = 230.0;  // legend and keys to the right of the map
 
 // Maps world x, y to picture pixels: x to the right, y up the page.
@@ -26,8 +26,8 @@ class TopDownProjection {
         top_(geometry.max_corner().y()),
         scale_(width_pixels / (geometry.max_corner().x() - geometry.origin.x())) {}
 
-  double px(double x) const { return kMargin + (x - origin_.x()) * scale_; }
-  double py(double y) const { return kMargin + kTitleHeight + (top_ - y) * scale_; }
+  double px(double x) const { return kMapMargin + (x - origin_.x()) * scale_; }
+  double py(double y) const { return kMapMargin + kMapTitleHeight + (top_ - y) * scale_; }
   double scale() const { return scale_; }
 
  private:
@@ -117,9 +117,9 @@ std::string render_map_top_down(const VoxelMap& map, const MapMarkers& markers,
   const TopDownProjection projection(geometry, config.width_pixels);
   const double map_height = (geometry.max_corner().y() - geometry.origin.y()) * projection.scale();
   const double legend_rows = static_cast<double>(map.object_count()) * 20.0 + 200.0;
-  SvgDocument svg(config.width_pixels + 2 * kMargin + kSideWidth,
-                  std::max(map_height, legend_rows) + 2 * kMargin + kTitleHeight + 30.0);
-  svg.text(kMargin, kMargin + 8.0, picture_title(config, "top-down view"), 18.0,
+  SvgDocument svg(config.width_pixels + 2 * kMapMargin + kSideWidth,
+                  std::max(map_height, legend_rows) + 2 * kMapMargin + kMapTitleHeight + 30.0);
+  svg.text(kMapMargin, kMapMargin + 8.0, picture_title(config, "top-down view"), 18.0,
            R"(font-weight="bold")");
 
   // Column tops: the highest occupied voxel of each (i, j), drawn in its object's colour,
@@ -141,8 +141,8 @@ std::string render_map_top_down(const VoxelMap& map, const MapMarkers& markers,
   draw_scale_bar(svg, geometry, projection);
 
   // Legend: every object, then the height key.
-  const double legend_x = kMargin + config.width_pixels + 25.0;
-  double y = kMargin + kTitleHeight + 10.0;
+  const double legend_x = kMapMargin + config.width_pixels + 25.0;
+  double y = kMapMargin + kMapTitleHeight + 10.0;
   svg.text(legend_x, y, "objects (* tether may touch)", 13.0, R"(font-weight="bold")");
   y += 22.0;
   for (const MapObject& object : map.objects()) {
@@ -205,10 +205,10 @@ std::string render_field_slice(const VoxelMap& map, const ScalarField& field, do
 
   const TopDownProjection projection(geometry, config.width_pixels);
   const double map_height = (geometry.max_corner().y() - geometry.origin.y()) * projection.scale();
-  SvgDocument svg(config.width_pixels + 2 * kMargin + kSideWidth,
-                  std::max(map_height, 320.0) + 2 * kMargin + kTitleHeight + 30.0);
+  SvgDocument svg(config.width_pixels + 2 * kMapMargin + kSideWidth,
+                  std::max(map_height, 320.0) + 2 * kMapMargin + kMapTitleHeight + 30.0);
   const double slice_z = geometry.origin.z() + (k + 0.5) * geometry.resolution;
-  svg.text(kMargin, kMargin + 8.0,
+  svg.text(kMapMargin, kMapMargin + 8.0,
            picture_title(config, fmt::format("{} at z = {:.2f} m", field_label, slice_z)), 18.0,
            R"(font-weight="bold")");
   detail::draw_cell_runs(svg, cell_raster(geometry, projection),
@@ -223,8 +223,8 @@ std::string render_field_slice(const VoxelMap& map, const ScalarField& field, do
   draw_scale_bar(svg, geometry, projection);
 
   // Colour bar, high values at the top.
-  const double bar_x = kMargin + config.width_pixels + 25.0;
-  const double bar_top = kMargin + kTitleHeight + 30.0;
+  const double bar_x = kMapMargin + config.width_pixels + 25.0;
+  const double bar_top = kMapMargin + kMapTitleHeight + 30.0;
   constexpr int kBarSteps = 48;
   constexpr double kBarHeight = 240.0;
   svg.text(bar_x, bar_top - 12.0, field_label, 13.0, R"(font-weight="bold")");

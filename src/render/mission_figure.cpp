@@ -18,13 +18,13 @@
 namespace tava {
 namespace {
 
-constexpr double kMargin = 40.0;
-constexpr double kTitleHeight = 30.0;       // the figure's title
-constexpr double kPanelTitleHeight = 26.0;  // each panel's caption, above it
-constexpr double kScaleBarOffset = 22.0;    // from a panel's bottom edge to its scale bar
-constexpr double kScaleBarRoom = 44.0;      // below each panel, for its scale bar
-constexpr double kLegendGap = 25.0;         // between the panels and the legend
-constexpr double kLegendWidth = 250.0;      // the legend, right of the panels
+constexpr double kFigureMargin = 40.0;
+constexpr double kFigureTitleHeight = 30.0;       // the figure's title
+constexpr double kFigurePanelTitleHeight = 26.0;  // each panel's caption, above it
+constexpr double kScaleBarOffset = 22.0;          // from a panel's bottom edge to its scale bar
+constexpr double kScaleBarRoom = 44.0;            // below each panel, for its scale bar
+constexpr double kLegendGap = 25.0;               // between the panels and the legend
+constexpr double kLegendWidth = 250.0;            // the legend, right of the panels
 constexpr double kLegendHeaderHeight = 24.0;
 constexpr double kLegendRowHeight = 20.0;
 constexpr double kLegendSectionGap = 14.0;
@@ -628,8 +628,8 @@ std::string render_mission_figure(const MissionFigureInput& input,
   top.projection.scale = config.panel_width_pixels / extent.x();
   top.width = config.panel_width_pixels;
   top.height = extent.y() * top.projection.scale;
-  top.left = kMargin;
-  top.top = kMargin + kTitleHeight + kPanelTitleHeight;
+  top.left = kFigureMargin;
+  top.top = kFigureMargin + kFigureTitleHeight + kFigurePanelTitleHeight;
 
   // The side view keeps the top view's scale unless that would make it too tall.
   const DepthSlab slab = side_view_slab(input, config);
@@ -640,20 +640,21 @@ std::string render_mission_figure(const MissionFigureInput& input,
       std::min(top.projection.scale, config.side_view_height_ratio * top.height / extent.z());
   side.width = extent.x() * side.projection.scale;
   side.height = extent.z() * side.projection.scale;
-  side.left = kMargin;
-  side.top = top.top + top.height + kScaleBarRoom + kPanelTitleHeight;
+  side.left = kFigureMargin;
+  side.top = top.top + top.height + kScaleBarRoom + kFigurePanelTitleHeight;
 
   const std::vector<LegendSection> legend = legend_sections(input);
   const double legend_top = top.top;
   const double panels_bottom = side.top + side.height + kScaleBarRoom;
-  SvgDocument svg(kMargin + config.panel_width_pixels + kLegendGap + kLegendWidth + kMargin,
-                  std::max(panels_bottom, legend_top + legend_height(legend)) + kMargin);
-  svg.text(kMargin, kMargin + 8.0, input.title.empty() ? "mission" : input.title, 18.0,
+  SvgDocument svg(
+      kFigureMargin + config.panel_width_pixels + kLegendGap + kLegendWidth + kFigureMargin,
+      std::max(panels_bottom, legend_top + legend_height(legend)) + kFigureMargin);
+  svg.text(kFigureMargin, kFigureMargin + 8.0, input.title.empty() ? "mission" : input.title, 18.0,
            R"(font-weight="bold")");
   const std::vector<bool> is_floor = floor_objects(*input.map);
   draw_panel(svg, top, input, config, is_floor, slab);
   draw_panel(svg, side, input, config, is_floor, slab);
-  draw_legend(svg, legend, kMargin + config.panel_width_pixels + kLegendGap, legend_top);
+  draw_legend(svg, legend, kFigureMargin + config.panel_width_pixels + kLegendGap, legend_top);
   return svg.str();
 }
 

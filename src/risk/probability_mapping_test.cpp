@@ -11,13 +11,14 @@
 #include <string>
 #include <utility>
 
+#include "core/test_constants.hpp"
 #include "tava/core/random.hpp"
 
 namespace tava {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using test_support::kNaN;
 
 // Runs `make`, which must throw std::invalid_argument whose message contains `fragment`.
 template <typename Make>

@@ -17,8 +17,8 @@ using testing_support::raises_input_error;
 
 const std::string kConfigDir = std::string(TAVA_SOURCE_DIR) + "/config/";
 
-::testing::AssertionResult rejects(const std::string& text, int line,
-                                   const std::vector<std::string>& fragments) {
+::testing::AssertionResult risk_config_rejects(const std::string& text, int line,
+                                               const std::vector<std::string>& fragments) {
   return raises_input_error([&] { parse_risk_config(text, "risk.yaml"); }, "risk.yaml", line,
                             fragments);
 }
@@ -68,19 +68,20 @@ TEST(RiskConfigFile, AProfileThenOverrides) {
 }
 
 TEST(RiskConfigFile, RefusesUnknownProfilesAndBadCaps) {
-  EXPECT_TRUE(rejects("elements: {}\nprofile: fast\n", 2,
-                      {"key 'profile'", "unknown risk profile 'fast'", "field, paper"}));
-  EXPECT_TRUE(rejects("profile: [paper]\n", 1, {"key 'profile'"}));
-  EXPECT_TRUE(rejects("max_risk: 0\n", 1, {"key 'max_risk'", "above 0"}));
-  EXPECT_TRUE(rejects("max_risk: 1.5\n", 1, {"key 'max_risk'", "probability"}));
-  EXPECT_TRUE(rejects("max_risk: high\n", 1, {"key 'max_risk'", "number"}));
+  EXPECT_TRUE(
+      risk_config_rejects("elements: {}\nprofile: fast\n", 2,
+                          {"key 'profile'", "unknown risk profile 'fast'", "field, paper"}));
+  EXPECT_TRUE(risk_config_rejects("profile: [paper]\n", 1, {"key 'profile'"}));
+  EXPECT_TRUE(risk_config_rejects("max_risk: 0\n", 1, {"key 'max_risk'", "above 0"}));
+  EXPECT_TRUE(risk_config_rejects("max_risk: 1.5\n", 1, {"key 'max_risk'", "probability"}));
+  EXPECT_TRUE(risk_config_rejects("max_risk: high\n", 1, {"key 'max_risk'", "number"}));
 }
 
 TEST(RiskConfigFile, ReadsTheCalibrationStepAndRefusesABadOne) {
   EXPECT_EQ(parse_risk_config("calibration_step: 0.25\n", "risk.yaml").calibration_step, 0.25);
-  EXPECT_TRUE(rejects("calibration_step: 0\n", 1, {"calibration_step"}));
-  EXPECT_TRUE(rejects("elements: {}\ncalibration_step: -1\n", 2, {"calibration_step"}));
-  EXPECT_TRUE(rejects("calibration_step: fast\n", 1, {"calibration_step"}));
+  EXPECT_TRUE(risk_config_rejects("calibration_step: 0\n", 1, {"calibration_step"}));
+  EXPECT_TRUE(risk_config_rejects("elements: {}\ncalibration_step: -1\n", 2, {"calibration_step"}));
+  EXPECT_TRUE(risk_config_rejects("calibration_step: fast\n", 1, {"calibration_step"}));
 }
 
 TEST(RiskConfigFile, ReadsEveryShapeAndConvertsDegrees) {
@@ -138,122 +139,132 @@ TEST(RiskConfigFile, ShouldersAndDefaults) {
 
 TEST(RiskConfigFile, RefusesProbabilitiesOutsideTheUnitInterval) {
   EXPECT_TRUE(
-      rejects("elements:\n"
-              "  contact_count:\n"
-              "    proportional: {probability: 1.5, per: 1}\n",
-              3,
-              {"key 'elements.contact_count.proportional.probability'",
-               "must be a probability from 0 to 1, got 1.5"}));
+      risk_config_rejects("elements:\n"
+                          "  contact_count:\n"
+                          "    proportional: {probability: 1.5, per: 1}\n",
+                          3,
+                          {"key 'elements.contact_count.proportional.probability'",
+                           "must be a probability from 0 to 1, got 1.5"}));
   EXPECT_TRUE(
-      rejects("elements:\n"
-              "  turn:\n"
-              "    proportional:\n"
-              "      probability: 0.02\n"
-              "      per_deg: 45\n"
-              "      cap: 2\n",
-              6, {"elements.turn.proportional.cap", "probability"}));
-  EXPECT_TRUE(rejects("elements:\n  visibility: {trapezoid: {fall: [1, 2], peak: -0.1}}\n", 2,
-                      {"elements.visibility.trapezoid.peak", "got -0.1"}));
+      risk_config_rejects("elements:\n"
+                          "  turn:\n"
+                          "    proportional:\n"
+                          "      probability: 0.02\n"
+                          "      per_deg: 45\n"
+                          "      cap: 2\n",
+                          6, {"elements.turn.proportional.cap", "probability"}));
   EXPECT_TRUE(
-      rejects("elements:\n  visibility: {trapezoid: {fall: [1, 2], peak: 0.1, "
-              "base: 1.01}}\n",
-              2, {"elements.visibility.trapezoid.base"}));
+      risk_config_rejects("elements:\n  visibility: {trapezoid: {fall: [1, 2], peak: -0.1}}\n", 2,
+                          {"elements.visibility.trapezoid.peak", "got -0.1"}));
   EXPECT_TRUE(
-      rejects("elements:\n"
-              "  turn:\n"
-              "    table:\n"
-              "      x_deg: [0, 90]\n"
-              "      probability: [0.1,\n"
-              "                    7]\n",
-              6, {"elements.turn.table.probability[1]", "probability"}));
+      risk_config_rejects("elements:\n  visibility: {trapezoid: {fall: [1, 2], peak: 0.1, "
+                          "base: 1.01}}\n",
+                          2, {"elements.visibility.trapezoid.base"}));
+  EXPECT_TRUE(
+      risk_config_rejects("elements:\n"
+                          "  turn:\n"
+                          "    table:\n"
+                          "      x_deg: [0, 90]\n"
+                          "      probability: [0.1,\n"
+                          "                    7]\n",
+                          6, {"elements.turn.table.probability[1]", "probability"}));
 }
 
 TEST(RiskConfigFile, RefusesUnknownElementsAndKeys) {
   EXPECT_TRUE(
-      rejects("elements:\n"
-              "  turn: {enabled: true}\n"
-              "  wind_gusts: {enabled: true}\n",
-              3, {"key 'elements.wind_gusts'", "unknown key", "obstacle_distance"}));
-  EXPECT_TRUE(rejects("elements:\n  contact_counts: {enabled: false}\n", 2,
-                      {"did you mean 'contact_count'"}));
-  EXPECT_TRUE(
-      rejects("risk: {}\n", 1,
-              {"key 'risk'", "allowed keys here: profile, calibration_step, max_risk, elements"}));
+      risk_config_rejects("elements:\n"
+                          "  turn: {enabled: true}\n"
+                          "  wind_gusts: {enabled: true}\n",
+                          3, {"key 'elements.wind_gusts'", "unknown key", "obstacle_distance"}));
+  EXPECT_TRUE(risk_config_rejects("elements:\n  contact_counts: {enabled: false}\n", 2,
+                                  {"did you mean 'contact_count'"}));
+  EXPECT_TRUE(risk_config_rejects(
+      "risk: {}\n", 1,
+      {"key 'risk'", "allowed keys here: profile, calibration_step, max_risk, elements"}));
   // Angles need their unit in the key.
-  EXPECT_TRUE(rejects("elements:\n  turn: {proportional: {probability: 0.02, per: 45}}\n", 2,
-                      {"elements.turn.proportional.per", "did you mean 'per_deg'"}));
   EXPECT_TRUE(
-      rejects("elements:\n  action_length: {proportional: {probability: 0.02, per_deg: 45}}\n", 2,
-              {"elements.action_length.proportional.per_deg", "unknown key"}));
-  EXPECT_TRUE(rejects("elements:\n  turn: {curve: {x: 1}}\n", 2,
-                      {"elements.turn.curve", "proportional, trapezoid, table"}));
+      risk_config_rejects("elements:\n  turn: {proportional: {probability: 0.02, per: 45}}\n", 2,
+                          {"elements.turn.proportional.per", "did you mean 'per_deg'"}));
+  EXPECT_TRUE(risk_config_rejects(
+      "elements:\n  action_length: {proportional: {probability: 0.02, per_deg: 45}}\n", 2,
+      {"elements.action_length.proportional.per_deg", "unknown key"}));
+  EXPECT_TRUE(risk_config_rejects("elements:\n  turn: {curve: {x: 1}}\n", 2,
+                                  {"elements.turn.curve", "proportional, trapezoid, table"}));
   EXPECT_TRUE(
-      rejects("elements:\n"
-              "  turn:\n"
-              "    enabled: true\n"
-              "    enabled: false\n",
-              4, {"written twice"}));
+      risk_config_rejects("elements:\n"
+                          "  turn:\n"
+                          "    enabled: true\n"
+                          "    enabled: false\n",
+                          4, {"written twice"}));
 }
 
 TEST(RiskConfigFile, RefusesWrongTypes) {
-  EXPECT_TRUE(rejects("elements:\n  turn: {enabled: 1}\n", 2,
-                      {"elements.turn.enabled", "must be true or false"}));
-  EXPECT_TRUE(rejects("elements:\n  turn:\n    proportional: {probability: high, per_deg: 45}\n", 3,
-                      {"elements.turn.proportional.probability", "must be a number"}));
-  EXPECT_TRUE(rejects("elements:\n  turn: {proportional: {probability: \"0.1\", per_deg: 45}}\n", 2,
-                      {"must be a number"}));
-  EXPECT_TRUE(rejects("elements:\n  turn: off\n", 2, {"elements.turn", "mapping"}));
-  EXPECT_TRUE(rejects("elements: [turn]\n", 1, {"key 'elements'", "mapping"}));
-  EXPECT_TRUE(rejects("elements:\n  visibility: {trapezoid: {fall: 1.0, peak: 0.1}}\n", 2,
-                      {"elements.visibility.trapezoid.fall", "must be a list"}));
-  EXPECT_TRUE(rejects("elements:\n  visibility: {trapezoid: {fall: [1, 2, 3], peak: 0.1}}\n", 2,
-                      {"two numbers"}));
-  EXPECT_TRUE(rejects("elements:\n  visibility: {trapezoid: {fall: [1, .nan], peak: 0.1}}\n", 2,
-                      {"elements.visibility.trapezoid.fall[1]", "finite"}));
-  EXPECT_TRUE(rejects("just text\n", 1, {"mapping"}));
+  EXPECT_TRUE(risk_config_rejects("elements:\n  turn: {enabled: 1}\n", 2,
+                                  {"elements.turn.enabled", "must be true or false"}));
+  EXPECT_TRUE(risk_config_rejects(
+      "elements:\n  turn:\n    proportional: {probability: high, per_deg: 45}\n", 3,
+      {"elements.turn.proportional.probability", "must be a number"}));
+  EXPECT_TRUE(risk_config_rejects(
+      "elements:\n  turn: {proportional: {probability: \"0.1\", per_deg: 45}}\n", 2,
+      {"must be a number"}));
+  EXPECT_TRUE(risk_config_rejects("elements:\n  turn: off\n", 2, {"elements.turn", "mapping"}));
+  EXPECT_TRUE(risk_config_rejects("elements: [turn]\n", 1, {"key 'elements'", "mapping"}));
+  EXPECT_TRUE(risk_config_rejects("elements:\n  visibility: {trapezoid: {fall: 1.0, peak: 0.1}}\n",
+                                  2, {"elements.visibility.trapezoid.fall", "must be a list"}));
+  EXPECT_TRUE(risk_config_rejects(
+      "elements:\n  visibility: {trapezoid: {fall: [1, 2, 3], peak: 0.1}}\n", 2, {"two numbers"}));
+  EXPECT_TRUE(
+      risk_config_rejects("elements:\n  visibility: {trapezoid: {fall: [1, .nan], peak: 0.1}}\n", 2,
+                          {"elements.visibility.trapezoid.fall[1]", "finite"}));
+  EXPECT_TRUE(risk_config_rejects("just text\n", 1, {"mapping"}));
 }
 
 TEST(RiskConfigFile, RefusesInconsistentShapes) {
   EXPECT_TRUE(
-      rejects("elements:\n"
-              "  turn:\n"
-              "    proportional: {probability: 0.02, per_deg: 45}\n"
-              "    table: {x_deg: [0], probability: [0]}\n",
-              4, {"elements.turn.table", "one mapping", "'proportional'"}));
+      risk_config_rejects("elements:\n"
+                          "  turn:\n"
+                          "    proportional: {probability: 0.02, per_deg: 45}\n"
+                          "    table: {x_deg: [0], probability: [0]}\n",
+                          4, {"elements.turn.table", "one mapping", "'proportional'"}));
   EXPECT_TRUE(
-      rejects("elements:\n"
-              "  turn:\n"
-              "    table:\n"
-              "      x_deg: [0, 90,\n"
-              "              45]\n"
-              "      probability: [0, 0.1, 0.2]\n",
-              5, {"elements.turn.table.x_deg[2]", "sorted"}));
-  EXPECT_TRUE(rejects("elements:\n  turn: {table: {x_deg: [0, 90], probability: [0]}}\n", 2,
-                      {"elements.turn.table.probability", "one probability per point"}));
-  EXPECT_TRUE(rejects("elements:\n  turn: {table: {x_deg: [], probability: []}}\n", 2,
-                      {"at least one point"}));
-  EXPECT_TRUE(rejects("elements:\n  visibility: {trapezoid: {fall: [2, 1], peak: 0.1}}\n", 2,
-                      {"elements.visibility.trapezoid.fall[1]", "at least the start"}));
+      risk_config_rejects("elements:\n"
+                          "  turn:\n"
+                          "    table:\n"
+                          "      x_deg: [0, 90,\n"
+                          "              45]\n"
+                          "      probability: [0, 0.1, 0.2]\n",
+                          5, {"elements.turn.table.x_deg[2]", "sorted"}));
   EXPECT_TRUE(
-      rejects("elements:\n"
-              "  visibility:\n"
-              "    trapezoid:\n"
-              "      rise: [0, 2]\n"
-              "      fall: [1, 3]\n"
-              "      peak: 0.1\n",
-              5, {"elements.visibility.trapezoid.fall", "end of 'rise'"}));
-  EXPECT_TRUE(rejects("elements:\n  visibility:\n    trapezoid: {fall: [1, 2]}\n", 3,
-                      {"elements.visibility.trapezoid.peak", "required"}));
-  EXPECT_TRUE(rejects("elements:\n  tether_length: {proportional: {probability: 0.04}}\n", 2,
-                      {"elements.tether_length.proportional.per", "required"}));
-  EXPECT_TRUE(rejects("elements:\n  tether_length: {proportional: {probability: 0.04, per: 0}}\n",
-                      2, {"elements.tether_length.proportional.per", "positive"}));
+      risk_config_rejects("elements:\n  turn: {table: {x_deg: [0, 90], probability: [0]}}\n", 2,
+                          {"elements.turn.table.probability", "one probability per point"}));
+  EXPECT_TRUE(risk_config_rejects("elements:\n  turn: {table: {x_deg: [], probability: []}}\n", 2,
+                                  {"at least one point"}));
+  EXPECT_TRUE(
+      risk_config_rejects("elements:\n  visibility: {trapezoid: {fall: [2, 1], peak: 0.1}}\n", 2,
+                          {"elements.visibility.trapezoid.fall[1]", "at least the start"}));
+  EXPECT_TRUE(
+      risk_config_rejects("elements:\n"
+                          "  visibility:\n"
+                          "    trapezoid:\n"
+                          "      rise: [0, 2]\n"
+                          "      fall: [1, 3]\n"
+                          "      peak: 0.1\n",
+                          5, {"elements.visibility.trapezoid.fall", "end of 'rise'"}));
+  EXPECT_TRUE(risk_config_rejects("elements:\n  visibility:\n    trapezoid: {fall: [1, 2]}\n", 3,
+                                  {"elements.visibility.trapezoid.peak", "required"}));
+  EXPECT_TRUE(
+      risk_config_rejects("elements:\n  tether_length: {proportional: {probability: 0.04}}\n", 2,
+                          {"elements.tether_length.proportional.per", "required"}));
+  EXPECT_TRUE(risk_config_rejects(
+      "elements:\n  tether_length: {proportional: {probability: 0.04, per: 0}}\n", 2,
+      {"elements.tether_length.proportional.per", "positive"}));
 }
 
 TEST(RiskConfigFile, RefusesEmptyAndMissingFiles) {
-  EXPECT_TRUE(rejects("", 1, {"holds no risk configuration"}));
-  EXPECT_TRUE(rejects("# only a comment\n", 1, {"holds no risk configuration"}));
-  EXPECT_TRUE(rejects("elements: {}\n---\nelements: {}\n", 2, {}));  // a second document
+  EXPECT_TRUE(risk_config_rejects("", 1, {"holds no risk configuration"}));
+  EXPECT_TRUE(risk_config_rejects("# only a comment\n", 1, {"holds no risk configuration"}));
+  EXPECT_TRUE(
+      risk_config_rejects("elements: {}\n---\nelements: {}\n", 2, {}));  // a second document
   const std::string missing = std::string(TAVA_SOURCE_DIR) + "/config/no-such-risk.yaml";
   try {
     load_risk_config(missing);

@@ -47,7 +47,7 @@ std::string displayable_key(const std::string& key) {
   const bool plain = key.size() <= 64 && std::all_of(key.begin(), key.end(), [](unsigned char c) {
                        return c >= 0x20 && c < 0x7f && c != '\'';
                      });
-  return plain ? key : quoted(key);
+  return plain ? key : tava::quoted(key);
 }
 
 std::string unknown_key_message(const std::string& key,
@@ -101,7 +101,7 @@ std::string YamlReader::describe() const {
     case YAML::NodeType::Sequence:
       return "a list";
     case YAML::NodeType::Scalar:
-      return quoted(node_.Scalar());
+      return tava::quoted(node_.Scalar());
     default:
       return "nothing";
   }
@@ -187,7 +187,7 @@ double YamlReader::number() const {
   const bool yaml_special = written.find(".inf") != std::string::npos || written == ".nan";
   const std::optional<double> value = parse_real(node_.Scalar());
   if (yaml_special || (value && !std::isfinite(*value))) {
-    fail("must be a finite number, got " + quoted(node_.Scalar()));
+    fail("must be a finite number, got " + tava::quoted(node_.Scalar()));
   }
   if (!value) {
     fail_expected("a number");
@@ -244,7 +244,7 @@ std::string YamlReader::text() const {
   const std::string& written = node_.Scalar();
   if (std::any_of(written.begin(), written.end(),
                   [](unsigned char c) { return c < 0x20 || c == 0x7f; })) {
-    fail("must be text without control characters, got " + quoted(written));
+    fail("must be text without control characters, got " + tava::quoted(written));
   }
   return written;
 }

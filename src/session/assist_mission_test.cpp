@@ -9,7 +9,7 @@
 namespace tava {
 namespace {
 
-const PlanningSetup& indoor() { return test_support::indoor_setup(); }
+using test_support::indoor_setup;
 
 AssistSettings pass_gap() {
   AssistSettings settings;
@@ -20,7 +20,7 @@ AssistSettings pass_gap() {
 }
 
 TEST(AssistMission, FliesTheMissionAndReportsItAgainstGroundTruth) {
-  const AssistResult result = fly_assist_mission(indoor(), pass_gap());
+  const AssistResult result = fly_assist_mission(indoor_setup(), pass_gap());
   const nlohmann::json& report = result.report;
   EXPECT_EQ(result.exit_code, ExitCode::kOk) << result.reason;
   EXPECT_EQ(report["outcome"], "completed");
@@ -39,8 +39,8 @@ TEST(AssistMission, FliesTheMissionAndReportsItAgainstGroundTruth) {
 TEST(AssistMission, ASeedGivesTheSameFlight) {
   AssistSettings settings = pass_gap();
   settings.figure = true;
-  const AssistResult first = fly_assist_mission(indoor(), settings);
-  const AssistResult second = fly_assist_mission(indoor(), settings);
+  const AssistResult first = fly_assist_mission(indoor_setup(), settings);
+  const AssistResult second = fly_assist_mission(indoor_setup(), settings);
   EXPECT_EQ(first.report["log"], second.report["log"]);
   EXPECT_EQ(first.report["events"], second.report["events"]);
   EXPECT_EQ(first.figure, second.figure);
@@ -50,7 +50,7 @@ TEST(AssistMission, ASeedGivesTheSameFlight) {
 TEST(AssistMission, ALostLinkEndsInAReturnOnFault) {
   AssistSettings settings = pass_gap();
   settings.outages = {{5.0, 8.0}};  // in the transit, longer than the executor waits
-  const AssistResult result = fly_assist_mission(indoor(), settings);
+  const AssistResult result = fly_assist_mission(indoor_setup(), settings);
   EXPECT_EQ(result.report["mission_outcome"], "returned_on_fault") << result.reason;
   EXPECT_NE(result.reason.find("no telemetry for"), std::string::npos) << result.reason;
   EXPECT_GT(result.report["telemetry_samples_lost"].get<int>(), 100);
@@ -60,13 +60,13 @@ TEST(AssistMission, ALostLinkEndsInAReturnOnFault) {
 TEST(AssistMission, BadInputIsRefusedBeforeAnythingFlies) {
   AssistSettings settings = pass_gap();
   settings.tasks = {"no-such-task"};
-  EXPECT_THROW(fly_assist_mission(indoor(), settings), InputError);
+  EXPECT_THROW(fly_assist_mission(indoor_setup(), settings), InputError);
   settings = pass_gap();
   settings.viewpoints["pass-gap"] = Vec3(100.0, 0.0, 1.0);
-  EXPECT_THROW(fly_assist_mission(indoor(), settings), InputError);
+  EXPECT_THROW(fly_assist_mission(indoor_setup(), settings), InputError);
   settings = pass_gap();
   settings.flight.trace = "/no/such/folder/trace.csv";
-  EXPECT_THROW(fly_assist_mission(indoor(), settings), UsageError);
+  EXPECT_THROW(fly_assist_mission(indoor_setup(), settings), UsageError);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/test_constants.hpp"
 #include "sim/sim_test_support.hpp"
 #include "sim/sim_tether.hpp"
 #include "tava/map/primitives.hpp"
@@ -20,7 +21,7 @@ namespace {
 
 using test_support::fly_to;
 
-constexpr double kPi = std::numbers::pi;
+using test_support::kPi;
 
 struct World {
   Scenario scenario;

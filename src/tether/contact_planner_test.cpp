@@ -16,30 +16,16 @@
 #include "tava/scenario/scenario.hpp"
 #include "tava/tether/contact_edge.hpp"
 #include "tava/tether/wrap_margin.hpp"
+#include "tether/iros_column_test_support.hpp"
 
 namespace tava {
 namespace {
 
-// scenarios/iros-column.yaml: the shaft's corners and the volume's height.
-constexpr double kShaftLow = 1.485;
-constexpr double kShaftHigh = 1.815;
-constexpr double kTop = 2.97;
-
-struct IrosColumn {
-  Scenario scenario;
-  VoxelMap map;
-  Vec3 reel;
-};
-
-const IrosColumn& iros_column() {
-  static const IrosColumn loaded = [] {
-    Scenario scenario = load_scenario(std::string(TAVA_SOURCE_DIR) + "/scenarios/iros-column.yaml");
-    VoxelMap map = build_map(scenario);
-    const Vec3 reel = scenario.ugv.reel_position();
-    return IrosColumn{std::move(scenario), std::move(map), reel};
-  }();
-  return loaded;
-}
+using test_support::iros_column;
+using test_support::IrosColumn;
+using test_support::kShaftHigh;
+using test_support::kShaftLow;
+using test_support::kTop;
 
 std::vector<Vec3> shipped_path(const std::string& name) {
   return read_path(std::string(TAVA_SOURCE_DIR) + "/scenarios/paths/iros-column/" + name + ".txt")

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 
+#include "core/test_constants.hpp"
 #include "tava/core/angles.hpp"
 #include "tava/core/catenary.hpp"
 #include "tava/core/random.hpp"
@@ -15,8 +16,8 @@
 namespace tava {
 namespace {
 
-constexpr double kHalfPi = std::numbers::pi / 2.0;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using test_support::kHalfPi;
+using test_support::kNaN;
 
 // [Xiao2018loc: the catenary model]: sensed elevation, chord elevation (deg) and chord / arc,
 // independent of the catenary parameter.

@@ -11,15 +11,16 @@
 #include <string>
 #include <vector>
 
+#include "core/test_constants.hpp"
 #include "tava/core/angles.hpp"
 #include "tava/core/random.hpp"
 
 namespace tava {
 namespace {
 
-constexpr double kHalfPi = std::numbers::pi / 2.0;
+using test_support::kHalfPi;
 constexpr double kTick = 0.05;  // 20 Hz, the simulator's telemetry period
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using test_support::kNaN;
 
 std::vector<PlannedWaypoint> plan(const ContactStack& stack, const std::vector<Vec3>& positions) {
   return waypoints_with_stack(stack, positions);

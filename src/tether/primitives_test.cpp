@@ -9,12 +9,13 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/test_constants.hpp"
 #include "tava/core/random.hpp"
 
 namespace tava {
 namespace {
 
-constexpr double kHalfPi = std::numbers::pi / 2.0;
+using test_support::kHalfPi;
 
 PositionControlConfig proportional_only(double length, double elevation, double azimuth) {
   PositionControlConfig config;

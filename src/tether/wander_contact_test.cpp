@@ -12,25 +12,20 @@
 #include "tava/core/random.hpp"
 #include "tava/map/ray_cast.hpp"
 #include "tava/scenario/scenario.hpp"
+#include "tether/iros_column_test_support.hpp"
 #include "tether/segment_test_support.hpp"
 
 namespace tava {
 namespace {
 
-// scenarios/iros-column.yaml: the shaft spans [1.485, 1.815] in x and y.
-constexpr double kShaftLow = 1.485;
-constexpr double kShaftHigh = 1.815;
-
-const VoxelMap& iros_column() {
-  static const VoxelMap map =
-      build_map(load_scenario(std::string(TAVA_SOURCE_DIR) + "/scenarios/iros-column.yaml"));
-  return map;
-}
+using test_support::iros_column;
+using test_support::kShaftHigh;
+using test_support::kShaftLow;
 
 // A tether wrapped at the shaft's near corner runs along its -y face, 1 cm off it at the far
 // corner: the wander wraps that far edge.
 TEST(WanderContact, FindsTheFarEdgeOfTheFaceATetherRunsAlong) {
-  const VoxelMap& map = iros_column();
+  const VoxelMap& map = iros_column().map;
   const Vec3 anchor(kShaftLow - 0.002, kShaftLow - 0.002, 1.0);
   const Vec3 end(2.6, kShaftLow - 0.025, 1.0);
   const std::optional<WanderContact> contact = wander_contact(map, anchor, end);
@@ -45,7 +40,7 @@ TEST(WanderContact, FindsTheFarEdgeOfTheFaceATetherRunsAlong) {
 }
 
 TEST(WanderContact, NothingWhereTheSegmentKeepsClearOrIsBlocked) {
-  const VoxelMap& map = iros_column();
+  const VoxelMap& map = iros_column().map;
   const Vec3 anchor(kShaftLow - 0.002, kShaftLow - 0.002, 1.0);
   // Leaving the corner 25 degrees off the face: 0.3 m from the far edge's line at 1.1 m.
   EXPECT_FALSE(wander_contact(map, anchor, Vec3(2.6, 0.97, 1.0)).has_value());
@@ -61,7 +56,7 @@ TEST(WanderContact, NothingWhereTheSegmentKeepsClearOrIsBlocked) {
 // line of sight is lost along its way (just short of wander_needed clear, just past blocked);
 // where none is found, every way at the full radius is clear or ends inside an obstacle.
 TEST(WanderContact, MatchesLineOfSightOnRandomSegments) {
-  const VoxelMap& map = iros_column();
+  const VoxelMap& map = iros_column().map;
   const WanderContactConfig config;
   Rng random = make_rng(11);
   std::uniform_real_distribution<double> across(0.2, 3.1);
@@ -101,7 +96,7 @@ TEST(WanderContact, MatchesLineOfSightOnRandomSegments) {
 }
 
 TEST(WanderContact, LookupReadsEachWaypointsActiveAnchor) {
-  const VoxelMap& map = iros_column();
+  const VoxelMap& map = iros_column().map;
   ContactStack stack(Vec3(0.33, 1.65, 0.15));
   stack.push(Vec3(kShaftLow - 0.002, kShaftLow - 0.002, 1.0), 1);
   const std::vector<PlannedWaypoint> path =

@@ -11,19 +11,14 @@
 #include "tava/map/ray_cast.hpp"
 #include "tava/scenario/scenario.hpp"
 #include "tava/tether/wander_contact.hpp"
+#include "tether/iros_column_test_support.hpp"
 #include "tether/segment_test_support.hpp"
 
 namespace tava {
 namespace {
 
-// scenarios/iros-column.yaml: the shaft spans [1.485, 1.815] in x and y.
-constexpr double kShaftLow = 1.485;
-
-const VoxelMap& iros_column() {
-  static const VoxelMap map =
-      build_map(load_scenario(std::string(TAVA_SOURCE_DIR) + "/scenarios/iros-column.yaml"));
-  return map;
-}
+using test_support::iros_column;
+using test_support::kShaftLow;
 
 // A tether wrapped at the shaft's near corner runs along its -y face, 1 cm off it at the far
 // corner: about 3 cm of UAV motion wraps that far edge.
@@ -31,7 +26,7 @@ const Vec3 kAnchor(kShaftLow - 0.002, kShaftLow - 0.002, 1.0);
 const Vec3 kAlongTheFace(2.6, kShaftLow - 0.025, 1.0);
 
 TEST(WrapMargin, AnEdgeWithinTheMarginBreaksItAndOneBeyondDoesNot) {
-  const VoxelMap& map = iros_column();
+  const VoxelMap& map = iros_column().map;
   const WrapMargin rule(map, 0.1, 0.01);
   const std::optional<WanderContact> close = rule.violated_by(kAnchor, kAlongTheFace);
   ASSERT_TRUE(close.has_value());
@@ -50,7 +45,7 @@ TEST(WrapMargin, AnEdgeWithinTheMarginBreaksItAndOneBeyondDoesNot) {
 // The grown map only decides where the exact test runs: on random segments round the shaft,
 // the answer is wander_contact's with the reach as its radius, found or not, the same edge.
 TEST(WrapMargin, MatchesWanderContactOnRandomSegments) {
-  const VoxelMap& map = iros_column();
+  const VoxelMap& map = iros_column().map;
   Rng random = make_rng(29);
   std::uniform_real_distribution<double> across(0.2, 3.1);
   std::uniform_real_distribution<double> height(0.3, 2.5);
@@ -85,7 +80,7 @@ TEST(WrapMargin, MatchesWanderContactOnRandomSegments) {
 }
 
 TEST(WrapMargin, NoMarginNoRuleAndBadMarginsAreRefused) {
-  const VoxelMap& map = iros_column();
+  const VoxelMap& map = iros_column().map;
   EXPECT_FALSE(WrapMargin().violated_by(kAnchor, kAlongTheFace).has_value());
   EXPECT_FALSE(WrapMargin(map, 0.0, 0.0).violated_by(kAnchor, kAlongTheFace).has_value());
   EXPECT_THROW(WrapMargin(map, -0.1, 0.0), std::invalid_argument);
@@ -100,7 +95,7 @@ TEST(WrapMargin, NoMarginNoRuleAndBadMarginsAreRefused) {
 }
 
 TEST(WrapMargin, SaysWhichEdgeHowFarAndWhichKey) {
-  const WrapMargin rule(iros_column(), 0.1, 0.02);
+  const WrapMargin rule(iros_column().map, 0.1, 0.02);
   const std::optional<WanderContact> edge = rule.violated_by(kAnchor, kAlongTheFace);
   ASSERT_TRUE(edge.has_value());
   const std::string message = rule.describe(*edge);

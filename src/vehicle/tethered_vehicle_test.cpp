@@ -8,6 +8,7 @@
 #include <random>
 #include <string>
 
+#include "core/test_constants.hpp"
 #include "tava/core/angles.hpp"
 #include "tava/core/random.hpp"
 #include "tava/core/types.hpp"
@@ -15,7 +16,7 @@
 namespace tava {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test_support::kPi;
 
 TEST(FlightState, EveryStateHasAName) {
   EXPECT_STREQ(to_string(FlightState::kPerched), "perched");

@@ -17,11 +17,9 @@ namespace tava {
 namespace {
 
 // 10, 4, 1, 0 on a line; coefficients 0, 1/sqrt 2, 1/sqrt 2 at depth 2.
-const Linkage kLine = {{2, 3, 1.0, 2}, {1, 4, 3.5, 3}, {0, 5, 25.0 / 3.0, 4}};
-
+using test_support::kLine;
 // 0, 1, 10, 11, 30, 31.5, 5 on a line; coefficients 0, 0, 0, 0.707, 1.021, 1.107 at depth 2.
-const Linkage kSeven = {{0, 1, 1.0, 2}, {2, 3, 1.0, 2},  {4, 5, 1.5, 2},
-                        {6, 7, 4.5, 3}, {8, 10, 8.5, 5}, {9, 11, 25.35, 7}};
+using test_support::kSeven;
 
 using Labels = std::vector<int>;
 

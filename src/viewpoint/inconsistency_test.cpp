@@ -15,11 +15,9 @@ namespace tava {
 namespace {
 
 // 10, 4, 1, 0 on a line: merges at 1, 3.5 and 25/3 (linkage_test.cpp).
-const Linkage kLine = {{2, 3, 1.0, 2}, {1, 4, 3.5, 3}, {0, 5, 25.0 / 3.0, 4}};
-
+using test_support::kLine;
 // 0, 1, 10, 11, 30, 31.5, 5 on a line.
-const Linkage kSeven = {{0, 1, 1.0, 2}, {2, 3, 1.0, 2},  {4, 5, 1.5, 2},
-                        {6, 7, 4.5, 3}, {8, 10, 8.5, 5}, {9, 11, 25.35, 7}};
+using test_support::kSeven;
 
 void expect_row(const Inconsistency& row, double mean, double std, int count, double coefficient) {
   EXPECT_NEAR(row.mean, mean, 1e-12);

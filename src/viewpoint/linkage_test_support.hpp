@@ -13,6 +13,13 @@
 
 namespace tava::test_support {
 
+// Two small trees whose clusters and inconsistency coefficients are worked out by hand (and
+// confirmed with SciPy): 10, 4, 1, 0 on a line merge at 1, 3.5 and 25/3 ...
+inline const Linkage kLine = {{2, 3, 1.0, 2}, {1, 4, 3.5, 3}, {0, 5, 25.0 / 3.0, 4}};
+// ... and 0, 1, 10, 11, 30, 31.5, 5 on a line.
+inline const Linkage kSeven = {{0, 1, 1.0, 2}, {2, 3, 1.0, 2},  {4, 5, 1.5, 2},
+                               {6, 7, 4.5, 3}, {8, 10, 8.5, 5}, {9, 11, 25.35, 7}};
+
 // n samples in `dims` dimensions, each coordinate standard normal (no ties, almost surely).
 inline Eigen::MatrixXd normal_samples(int n, int dims, Rng& rng) {
   std::normal_distribution<double> normal;

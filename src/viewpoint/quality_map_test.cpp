@@ -6,13 +6,14 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "core/test_constants.hpp"
 #include "tava/map/distance_field.hpp"
 #include "tava/map/ray_cast.hpp"
 
 namespace tava {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test_support::kPi;
 
 // Two study viewpoints 1.5 m from the task: in front (reward 1) and behind (reward 0.25).
 QualityModel front_and_back() {
