@@ -19,6 +19,22 @@ if(TAVA_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 endif()
+# libtava's batches never mix modules: a new file can only meet the names of its own module.
+function(tava_batch_by_module target)
+  get_target_property(sources ${target} SOURCES)
+  foreach(source ${sources})
+    file(RELATIVE_PATH relative ${CMAKE_CURRENT_SOURCE_DIR} ${source})
+    get_filename_component(module ${relative} DIRECTORY)
+    string(MAKE_C_IDENTIFIER "${module}" module)
+    if(NOT DEFINED count_${module})
+      set(count_${module} 0)
+    endif()
+    math(EXPR batch "${count_${module}} / 8")
+    set_source_files_properties(${source} PROPERTIES UNITY_GROUP "${module}_${batch}")
+    math(EXPR count_${module} "${count_${module}} + 1")
+  endforeach()
+  set_target_properties(${target} PROPERTIES UNITY_BUILD_MODE GROUP)
+endfunction()
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -27,6 +43,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(octomap REQUIRED)
@@ -60,9 +79,10 @@ target_include_directories(tava PUBLIC include PRIVATE src)
 target_link_libraries(tava
   PUBLIC Eigen3::Eigen
   PRIVATE tava_warnings yaml-cpp nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog
-          ${OCTOMAP_LIBRARIES} OpenMP::OpenMP_CXX)
+          ${OCTOMAP_LIBRARIES} OpenMP::OpenMP_CXX ZLIB::ZLIB PkgConfig::ZSTD)
 target_include_directories(tava SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_compile_definitions(tava PUBLIC EIGEN_MPL2_ONLY)
+tava_batch_by_module(tava)
 
 # The command line: apps/tava/*.cpp, one file per subcommand.
 file(GLOB TAVA_APP_SOURCES CONFIGURE_DEPENDS apps/tava/*.cpp)
@@ -89,7 +109,8 @@ foreach(module_dir ${TAVA_MODULE_DIRS})
   target_include_directories(tava_${module}_test PRIVATE src)
   target_include_directories(tava_${module}_test SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
   target_link_libraries(tava_${module}_test PRIVATE tava tava_warnings GTest::gtest_main GTest::gmock
-                        nlohmann_json::nlohmann_json yaml-cpp ${OCTOMAP_LIBRARIES})
+                        nlohmann_json::nlohmann_json yaml-cpp ${OCTOMAP_LIBRARIES} ZLIB::ZLIB
+                        PkgConfig::ZSTD)
   target_compile_definitions(tava_${module}_test PRIVATE
     TAVA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   gtest_discover_tests(tava_${module}_test WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
@@ -108,6 +129,16 @@ target_compile_definitions(tava_cli_test PRIVATE
 add_dependencies(tava_cli_test tava_cli)
 gtest_discover_tests(tava_cli_test WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
                      DISCOVERY_TIMEOUT 60)
+
+# A recorded mission read back by the MCAP project's own reader (npm @mcap/core, installed by
+# scripts/setup from package-lock.json), its Foxglove schemas against npm @foxglove/schemas.
+find_program(TAVA_NODE NAMES node)
+if(TAVA_NODE)
+  add_test(NAME recording_reads_back_in_mcap_core
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/mcap/record_and_check.sh
+                   $<TARGET_FILE:tava_cli> ${CMAKE_CURRENT_BINARY_DIR}/check-recording
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
 
 # Exported fields against independent references computed by SciPy/NumPy.
 find_program(TAVA_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -10,8 +10,10 @@ import datetime
 import json
 import os
 import platform
+import shutil
 import subprocess
 import sys
+import tempfile
 import time
 
 # (label, case, fast benchmark, reference benchmark or "scipy-edt", metric, target text,
@@ -141,16 +143,20 @@ def cpu_times() -> list:
         return [int(field) for field in handle.readline().split()[1:]]
 
 
-def loop_run(tava: str, scenarios: str, busy_cores: int) -> dict:
-    """The indoor mission in the live loop at real time (`tava run --speed 1`), with
-    `busy_cores` processes spinning beside it (as another build would); its report's `loop`."""
+INDOOR_MISSION = ["--task", "pass-gap", "--task", "grasp-sensor"]
+
+
+def loop_run(tava: str, scenarios: str, busy_cores: int, recording: str) -> dict:
+    """The indoor mission in the live loop at real time (`tava run --speed 1`), recorded to
+    `recording`, with `busy_cores` processes spinning beside it (as another build would); its
+    report's `loop`."""
     burners = [subprocess.Popen([sys.executable, "-c", "while True: pass"])
                for _ in range(busy_cores)]
     before = cpu_times()
     try:
         result = subprocess.run(
-            [tava, "--quiet", "run", "--scenario", f"{scenarios}/indoor-mockup.yaml", "--task",
-             "pass-gap", "--task", "grasp-sensor", "--speed", "1"],
+            [tava, "--quiet", "run", "--scenario", f"{scenarios}/indoor-mockup.yaml",
+             *INDOOR_MISSION, "--speed", "1", "--record", recording],
             check=True, capture_output=True, text=True)
     finally:
         for burner in burners:
@@ -162,9 +168,22 @@ def loop_run(tava: str, scenarios: str, busy_cores: int) -> dict:
     spent = [b - a for a, b in zip(before, after)]
     loop["steal"] = spent[7] / max(sum(spent), 1) if len(spent) > 7 else 0.0
     loop["simulated_s"] = report["simulated_s"]
+    loop["recording"] = report["recording"]
     loop["plan_ms"] = [plan["timings_ms"]["risk_field"] + plan["timings_ms"]["selection"] +
                        plan["timings_ms"]["views"] for plan in report["plans"]]
     return loop
+
+
+def recorded_minute(tava: str, scenarios: str, recording: str) -> dict:
+    """The indoor mission in simulated time, recorded: the file's size per simulated minute."""
+    result = subprocess.run(
+        [tava, "--quiet", "run", "--scenario", f"{scenarios}/indoor-mockup.yaml", *INDOOR_MISSION,
+         "--speed", "0", "--record", recording], check=True, capture_output=True, text=True)
+    report = json.loads(result.stdout)
+    minutes = report["simulated_s"] / 60.0
+    return {"simulated_s": report["simulated_s"], **report["recording"],
+            "bytes_per_minute": report["recording"]["bytes"] / minutes,
+            "messages_per_minute": report["recording"]["messages"] / minutes}
 
 
 def seconds_per_iteration(run: dict) -> float:
@@ -209,9 +228,13 @@ def main() -> None:
     }
 
     cores = os.cpu_count() or 2
-    loops = [("idle", loop_run(args.tava, args.scenarios, 0))]
+    scratch = tempfile.mkdtemp(prefix="tava-bench-")
+    loops = [("idle", loop_run(args.tava, args.scenarios, 0, f"{scratch}/idle.mcap"))]
     for busy in sorted({max(cores - 1, 1), cores}):
-        loops.append((f"{busy} of {cores} cores busy", loop_run(args.tava, args.scenarios, busy)))
+        loops.append((f"{busy} of {cores} cores busy",
+                      loop_run(args.tava, args.scenarios, busy, f"{scratch}/busy-{busy}.mcap")))
+    minute = recorded_minute(args.tava, args.scenarios, f"{scratch}/simulated.mcap")
+    shutil.rmtree(scratch)
 
     with open(args.bench, encoding="utf-8") as handle:
         report = json.load(handle)
@@ -304,6 +327,30 @@ def main() -> None:
                      f"{100.0 * loop['steal']:.1f} % | {loop['ticks']} over {loop['simulated_s']:.1f} s | "
                      f"{loop['plans']} ({plans}) | {lateness['p50']:.2f} ms | "
                      f"{lateness['p99']:.2f} ms | {lateness['max']:.2f} ms | {met} |")
+    lines += ["", "Each of these runs records the live bus to MCAP as it flies (`--record`): "
+              + ", ".join(f"{load}: {loop['recording']['messages']:,} messages, "
+                          f"{loop['recording']['dropped']} dropped"
+                          for load, loop in loops) + "."]
+    lines += ["", "## The recorder", "",
+              "Control ticks as the live channels' messages (telemetry, the estimate's transform",
+              "and pose: 3 per tick), serialized and written to MCAP (1 MiB zstd chunks, level 3,",
+              "indexes and summary), beside the same JSON written as plain lines.",
+              "",
+              "| writer | messages/s | JSON MB/s | file for 2,000 ticks |",
+              "|---|---|---|---|"]
+    for name, label in (("BM_RecordTicksMcap/real_time", "MCAP, zstd chunks"),
+                        ("BM_RecordTicksJsonLines/real_time", "JSON lines (reference)")):
+        run = runs.get(name)
+        if run is None:
+            lines.append(f"| {label} | (benchmark {name} missing) | | |")
+            continue
+        lines.append(f"| {label} | {run['items_per_second'] / 1e3:,.0f} k | "
+                     f"{run['bytes_per_second'] / 1e6:.1f} | {run['file_bytes'] / 1e3:,.0f} kB |")
+    lines += ["", f"The indoor mission in simulated time (`tava run --speed 0 --record`): "
+              f"{minute['messages']:,} messages over {minute['simulated_s']:.1f} s, "
+              f"{minute['bytes'] / 1e3:,.0f} kB in {minute['chunks']} chunks: "
+              f"{minute['bytes_per_minute'] / 1e3:,.0f} kB and "
+              f"{minute['messages_per_minute']:,.0f} messages per simulated minute."]
     lines += ["", "## All benchmark runs", "", "| benchmark | time per iteration | items/s |",
               "|---|---|---|"]
     for name, run in runs.items():

@@ -24,8 +24,8 @@ ALLOWED = {
     "assist": {"core", "io", "map", "viewpoint", "tether", "risk", "plan", "vehicle"},
     "scenario": {"core", "io", "map", "render", "viewpoint", "tether", "risk", "plan", "vehicle",
                  "sim", "assist"},
-    # The live system: clock, control loop, planning worker, bus.
-    "runtime": {"core", "map", "tether", "vehicle", "assist"},
+    # The live system: clock, control loop, planning worker, bus, recorder.
+    "runtime": {"core", "io", "map", "tether", "vehicle", "assist"},
     # The composition root: what every front end (CLI, server, tests) wires the same way.
     "session": {"core", "io", "map", "render", "viewpoint", "tether", "risk", "plan", "vehicle",
                 "sim", "assist", "scenario", "runtime"},

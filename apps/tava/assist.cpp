@@ -35,6 +35,7 @@ struct AssistOptions {
   double speed = 0.0;         // 0: simulated time, as fast as it runs
   double duration = 0.0;      // 0: until the mission ends
   std::string commands;       // a command script; none when empty
+  std::string record;         // MCAP recording of the live bus; none when empty
   SelectionConfig selection;  // --rule, --risk-budget, --pareto
   FlightSettings flight;      // localization, hover wander, tensions, plausibility margin
 };
@@ -99,6 +100,7 @@ int run_assist(const AssistOptions& options) {
   settings.speed = options.speed;
   settings.max_duration = options.duration;
   settings.selection = options.selection;
+  settings.record = options.record;
   for (const std::string& task : options.tasks) find_task_or_fail(loaded.scenario, task);
   const PlanningSetup setup(loaded);
   AssistResult result = fly_assist_mission(setup, settings);
@@ -145,6 +147,8 @@ void add_mission_command(CLI::App& app, CommandList& commands, const char* name,
       ->check(CLI::Range(0.0, 1e6));
   command->add_option("--commands", options->commands,
                       "command script (YAML): operator commands at times of the clock");
+  command->add_option("--record", options->record,
+                      "record the live bus to this MCAP file (Foxglove, Lichtblick open it)");
   command->add_option("--fault", options->faults,
                       "inject a fault: lost-telemetry@START:DURATION (seconds; repeatable)");
   add_flight_options(*command, options->flight);

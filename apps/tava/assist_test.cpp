@@ -209,6 +209,13 @@ TEST_F(CliTest, AssistErrors) {
   EXPECT_EQ(tava(base + " --fault lost-telemetry@5").exit_code, 2);
   EXPECT_EQ(tava(base + " --fault gremlins@5:1").exit_code, 2);
   EXPECT_EQ(tava("assist --scenario " + scenario).exit_code, 2);
+  // A recording that cannot be written is refused before anything flies: no report.
+  const CommandResult unrecordable =
+      tava(base + " --record " + (work_ / "no-such-folder" / "r.mcap").string() + " --out " +
+           (work_ / "report.json").string());
+  EXPECT_EQ(unrecordable.exit_code, 2);
+  EXPECT_NE(unrecordable.err.find("r.mcap: cannot write"), std::string::npos) << unrecordable.err;
+  EXPECT_FALSE(std::filesystem::exists(work_ / "report.json"));
   // No safe plan (exit 4): the viewpoint is beyond the tether's reach; the UAV stays home.
   const std::string short_tether = write("short.yaml", assist_room(1.5)).string();
   const CommandResult unreachable =

@@ -5,14 +5,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <memory>
 #include <optional>
 
 #include "tava/assist/flight_metrics.hpp"
 #include "tava/core/stopwatch.hpp"
+#include "tava/io/file_bytes.hpp"
 #include "tava/render/mission_figure.hpp"
 #include "tava/runtime/control_loop.hpp"
+#include "tava/runtime/recorder.hpp"
 #include "tava/session/plan_report.hpp"
 #include "tava/session/scenario_planner.hpp"
 #include "tava/session/task_views.hpp"
@@ -28,6 +31,20 @@ struct LegRecord {
   std::vector<Vec3> trajectory;
   std::vector<Vec3> tether;  // at the leg's last tick
 };
+
+// The scenario file, carried in a recording (when the scenario came from a file).
+std::vector<RecordedFile> recorded_files(const Scenario& scenario) {
+  if (!std::filesystem::is_regular_file(scenario.source)) return {};
+  constexpr std::size_t kMaxScenarioBytes = 16 << 20;
+  return {{std::filesystem::path(scenario.source).filename().string(), "application/yaml",
+           read_file_bytes(scenario.source, kMaxScenarioBytes)}};
+}
+
+nlohmann::json recording_json(const RecordingReport& recording) {
+  return {{"path", recording.path},       {"messages", recording.messages},
+          {"chunks", recording.chunks},   {"bytes", recording.bytes},
+          {"dropped", recording.dropped}, {"error", recording.error}};
+}
 
 std::vector<Vec3> positions_of(const std::vector<PlannedWaypoint>& waypoints) {
   std::vector<Vec3> positions;
@@ -179,6 +196,13 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
   } else {
     loop_clock = std::make_unique<SimulatedClock>();
   }
+  // The recording opens before anything flies, so an unwritable path stops the run first.
+  std::unique_ptr<LiveBus> bus;
+  std::unique_ptr<Recorder> recorder;
+  if (!settings.record.empty()) {
+    bus = std::make_unique<LiveBus>();
+    recorder = std::make_unique<Recorder>(settings.record, *bus, recorded_files(scenario));
+  }
   ControlLoopConfig loop_config;
   loop_config.period = vehicle.telemetry_period();
   loop_config.max_duration = settings.max_duration;
@@ -186,7 +210,7 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
   LoopReport timing;
   {
     PlanningWorker worker(planner);
-    ControlLoop loop(*loop_clock, vehicle, worker, loop_config);
+    ControlLoop loop(*loop_clock, vehicle, worker, loop_config, bus.get());
     timing = loop.run(
         mission,
         [&vehicle] {
@@ -195,6 +219,8 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
         },
         observe);
   }  // the worker has stopped: the planner's plans may be read
+  const std::optional<RecordingReport> recording =
+      recorder ? std::optional<RecordingReport>(recorder->finish()) : std::nullopt;
   const MissionReport& report = mission.report();
   const double fly_ms = milliseconds_since(fly_clock);
   const auto wall_ms = [&settings](double clock_seconds) {
@@ -287,6 +313,7 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
         {"mission", fly_ms},
         {"total", loaded.load_ms + loaded.build_ms + milliseconds_since(clock)}}},
   };
+  if (recording) result["recording"] = recording_json(*recording);
   AssistResult out;
   if (settings.figure) {
     out.figure =

@@ -105,11 +105,6 @@ TetherCoordinates two_ended_sensed(const TetherCoordinates& chord, double catena
   return {span.arc_length, span.far_elevation, chord.azimuth};
 }
 
-bool finite(const TetherCoordinates& tether) {
-  return std::isfinite(tether.length) && std::isfinite(tether.elevation) &&
-         std::isfinite(tether.azimuth);
-}
-
 }  // namespace
 
 double catenary_chord_elevation(double sensed_elevation) {
@@ -175,7 +170,7 @@ double catenary_sensed_elevation(double chord_elevation) {
 
 TetherCoordinates chord_of_free_segment(const TetherCoordinates& sensed, LocalizationModel model,
                                         double catenary_parameter) {
-  if (!finite(sensed)) {
+  if (!sensed.finite()) {
     return {kNaN, kNaN, kNaN};
   }
   const TetherCoordinates direction = normalized_direction(sensed);
@@ -192,7 +187,7 @@ TetherCoordinates chord_of_free_segment(const TetherCoordinates& sensed, Localiz
 
 TetherCoordinates sensed_of_free_segment(const TetherCoordinates& chord, LocalizationModel model,
                                          double catenary_parameter) {
-  if (!finite(chord)) {
+  if (!chord.finite()) {
     return {kNaN, kNaN, kNaN};
   }
   const TetherCoordinates direction = normalized_direction(chord);
@@ -213,7 +208,7 @@ Vec3 localize(const ContactStack& stack, const TetherReading& reading, Localizat
   Vec3 unknown = Vec3::Constant(kNaN);
   const TetherCoordinates sensed{reading.arc_length - stack.static_length(), reading.elevation,
                                  reading.azimuth};
-  if (!finite(sensed) || sensed.length < -tolerance) {
+  if (!sensed.finite() || sensed.length < -tolerance) {
     return unknown;
   }
   TetherCoordinates free = sensed;

@@ -24,11 +24,6 @@ void check_limits(const RateLimits& limits) {
   check_limit(limits.azimuth, "azimuth");
 }
 
-bool finite(const TetherCoordinates& tether) {
-  return std::isfinite(tether.length) && std::isfinite(tether.elevation) &&
-         std::isfinite(tether.azimuth);
-}
-
 }  // namespace
 
 PositionPrimitive::PositionPrimitive(const PositionControlConfig& config, const RateLimits& limits)
@@ -49,7 +44,7 @@ TetherRateCommand PositionPrimitive::update(const TetherCoordinates& desired,
   if (!std::isfinite(dt) || dt <= 0.0) {
     throw std::invalid_argument("PositionPrimitive::update: dt must be finite and positive");
   }
-  if (!finite(desired) || !finite(measured)) {
+  if (!desired.finite() || !measured.finite()) {
     throw std::invalid_argument("PositionPrimitive::update: coordinates must be finite");
   }
   const double error[3] = {desired.length - measured.length, desired.elevation - measured.elevation,
@@ -101,7 +96,7 @@ VelocityCommand velocity_command(const TetherCoordinates& effective, const Vec3&
                                  const Vec3& target, const VelocityControlConfig& config,
                                  const RateLimits& limits) {
   check_limits(limits);
-  if (!finite(effective) || !position.allFinite() || !target.allFinite()) {
+  if (!effective.finite() || !position.allFinite() || !target.allFinite()) {
     throw std::invalid_argument("velocity_command: inputs must be finite");
   }
   VelocityCommand command;

@@ -8,6 +8,8 @@
 // The tether frame's axes are parallel to the world frame; only its origin moves.
 #pragma once
 
+#include <cmath>
+
 #include "tava/core/types.hpp"
 
 namespace tava {
@@ -16,6 +18,11 @@ struct TetherCoordinates {
   double length = 0.0;     // L, metres
   double elevation = 0.0;  // theta, radians in [-pi/2, pi/2]
   double azimuth = 0.0;    // phi, radians in (-pi, pi]
+
+  // Every coordinate a number: a reading or a command worth acting on.
+  bool finite() const {
+    return std::isfinite(length) && std::isfinite(elevation) && std::isfinite(azimuth);
+  }
 };
 
 // Cartesian offset from the tether origin to tether coordinates. At the origin (L = 0) the

@@ -35,6 +35,7 @@ struct AssistSettings {
   double max_duration = 0.0;           // seconds of the clock after which the run stops; 0: none
   std::vector<TimedCommand> commands;  // operator commands at times of the clock
   SelectionConfig selection;           // how each task's viewpoint is chosen
+  std::string record;                  // MCAP file of the live bus; empty: no recording
 };
 
 struct AssistResult {
@@ -56,7 +57,8 @@ MissionConfig mission_config_for(const PlanningSetup& setup, const FlightSetting
 
 // Flies the mission. InputError (before anything flies) for an unknown task or a manual
 // viewpoint outside the map or within the UAV's radius of an obstacle; UsageError when the trace
-// cannot be written.
+// or the recording cannot be written. A recording that fails in flight (a full disk) stops with
+// the error in the report's "recording"; the flight goes on.
 AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings& settings);
 
 }  // namespace tava

@@ -1,0 +1,129 @@
+#include "tava/runtime/live_channels.hpp"
+
+#include "tava/runtime/foxglove_messages.hpp"
+
+namespace tava {
+namespace {
+
+using nlohmann::json;
+
+json typed(const char* type, const char* description) {
+  return {{"type", type}, {"description", description}};
+}
+
+json telemetry_schema() {
+  const json rate = typed("number", "m/s for the length, rad/s for the rest");
+  return {{"title", "tava.Telemetry"},
+          {"description", "One control tick: the newest sample, the command sent, the follower"},
+          {"type", "object"},
+          {"properties",
+           {{"time_s", typed("number", "the mission's clock, seconds")},
+            {"sample",
+             {{"type", {"object", "null"}},
+              {"description", "the newest telemetry sample; null when none came yet"},
+              {"properties",
+               {{"age_s", typed("number", "how old it was at the tick")},
+                {"arc_length_m", typed("number", "tether paid out")},
+                {"elevation_rad", typed("number", "tether elevation at the UAV")},
+                {"azimuth_rad", typed("number", "tether azimuth at the UAV")},
+                {"gimbal_pitch_rad", typed("number", "positive up")},
+                {"flight_state", typed("string", "perched, flying, ...")}}}}},
+            {"command",
+             {{"type", "object"},
+              {"description", "the rates sent this tick"},
+              {"properties",
+               {{"length_rate", rate},
+                {"elevation_rate", rate},
+                {"azimuth_rate", rate},
+                {"yaw_rate", rate},
+                {"gimbal_rate", rate}}}}},
+            {"leg", {{"type", {"integer", "null"}}, {"description", "the leg flown; null: none"}}},
+            {"waypoint", typed("integer", "the waypoint flown to")},
+            {"holding", typed("boolean", "the follower holds (its inputs went bad)")},
+            {"hold_reason", typed("string", "why it holds")},
+            {"contacts", typed("integer", "contacts on the planned stack")},
+            {"wrapped", typed("integer", "contacts the tether wraps by the reading")},
+            {"lateness_s", typed("number", "how late the tick started")}}},
+          {"required", {"time_s", "sample", "command", "leg", "holding"}}};
+}
+
+json command_schema() {
+  return {{"title", "tava.CommandAnswer"},
+          {"description", "An operator command and the mission's answer"},
+          {"type", "object"},
+          {"properties",
+           {{"time_s", typed("number", "the mission's clock when it was given")},
+            {"command", typed("string", "hold, go, return, land, emergency_stop, ...")},
+            {"accepted", typed("boolean", "whether the mission took it")},
+            {"reason", typed("string", "why not, or what it did")}}},
+          {"required", {"time_s", "command", "accepted", "reason"}}};
+}
+
+ChannelSpec foxglove_channel(const char* topic, FoxgloveType type) {
+  return ChannelSpec{topic, foxglove_name(type), "jsonschema", foxglove_schema(type).dump(),
+                     "json"};
+}
+
+}  // namespace
+
+const std::vector<ChannelSpec>& live_channels() {
+  static const std::vector<ChannelSpec> channels = {
+      foxglove_channel("/tf", FoxgloveType::kFrameTransform),
+      foxglove_channel("/uav/pose_estimate", FoxgloveType::kPoseInFrame),
+      ChannelSpec{"/telemetry", "tava.Telemetry", "jsonschema", telemetry_schema().dump(), "json"},
+      foxglove_channel("/log", FoxgloveType::kLog),
+      ChannelSpec{"/mission/commands", "tava.CommandAnswer", "jsonschema", command_schema().dump(),
+                  "json"},
+  };
+  return channels;
+}
+
+std::vector<ChannelMessage> messages_of(const ControlTick& tick) {
+  std::vector<ChannelMessage> messages;
+  json sample = nullptr;
+  if (tick.telemetry) {
+    const Telemetry& t = *tick.telemetry;
+    sample = {{"age_s", tick.time - t.time},        {"arc_length_m", t.arc_length},
+              {"elevation_rad", t.elevation},       {"azimuth_rad", t.azimuth},
+              {"gimbal_pitch_rad", t.gimbal_pitch}, {"flight_state", to_string(t.state)}};
+  }
+  const VehicleCommand& c = tick.command;
+  messages.emplace_back(LiveChannel::kTelemetry,
+                        json{{"time_s", tick.time},
+                             {"sample", sample},
+                             {"command",
+                              {{"length_rate", c.length_rate},
+                               {"elevation_rate", c.elevation_rate},
+                               {"azimuth_rate", c.azimuth_rate},
+                               {"yaw_rate", c.yaw_rate},
+                               {"gimbal_rate", c.gimbal_rate}}},
+                             {"leg", tick.leg == kNoLeg ? json(nullptr) : json(tick.leg)},
+                             {"waypoint", tick.status.waypoint},
+                             {"holding", tick.status.holding},
+                             {"hold_reason", tick.status.hold_reason},
+                             {"contacts", tick.status.contact_count},
+                             {"wrapped", tick.status.wrapped_count},
+                             {"lateness_s", tick.lateness}});
+  if (tick.leg != kNoLeg && tick.telemetry) {
+    const Eigen::Quaterniond& attitude = tick.telemetry->attitude;
+    messages.emplace_back(
+        LiveChannel::kTransforms,
+        frame_transform(tick.time, "world", "uav/base_link", tick.status.estimate, attitude));
+    messages.emplace_back(LiveChannel::kPoseEstimate,
+                          pose_in_frame(tick.time, "world", tick.status.estimate, attitude));
+  }
+  return messages;
+}
+
+ChannelMessage message_of(const MissionLogLine& line) {
+  return {LiveChannel::kLog, log_line(line.time, FoxgloveLogLevel::kInfo, line.what, "mission")};
+}
+
+ChannelMessage message_of(const AnsweredCommand& answered) {
+  return {LiveChannel::kCommands, json{{"time_s", answered.time},
+                                       {"command", to_string(answered.command.kind)},
+                                       {"accepted", answered.answer.accepted},
+                                       {"reason", answered.answer.reason}}};
+}
+
+}  // namespace tava
