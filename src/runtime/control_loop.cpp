@@ -51,10 +51,14 @@ ControlLoop::ControlLoop(Clock& clock, TetheredVehicle& vehicle, PlanningWorker&
                          const ControlLoopConfig& config, LiveBus* bus)
     : clock_(clock), vehicle_(vehicle), worker_(worker), config_(config), bus_(bus) {}
 
-void ControlLoop::exchange_plans(MissionExecutive& mission, LoopReport& report) {
+void ControlLoop::exchange_plans(MissionExecutive& mission, double now, LoopReport& report) {
   while (true) {
     if (std::optional<PlanAnswer> answer = worker_.take_answer()) {
       submitted_.reset();
+      const std::optional<PlanRequest>& asked = mission.plan_request();
+      if (bus_ != nullptr && answer->route && asked && asked->id == answer->id) {
+        bus_->plans.publish(PlannedRoute{now, asked->task, *answer->route});
+      }
       mission.plan_done(std::move(*answer));  // one the mission gave up is ignored there
     }
     const std::optional<PlanRequest>& request = mission.plan_request();
@@ -133,7 +137,7 @@ LoopReport ControlLoop::run(MissionExecutive& mission, const std::function<doubl
         bus_->log.publish(MissionLogLine{entry.time, entry.what});
       }
     }
-    exchange_plans(mission, report);
+    exchange_plans(mission, published.time, report);
   }
   std::sort(lateness.begin(), lateness.end());
   report.ticks = lateness.size();

@@ -59,6 +59,25 @@ json command_schema() {
           {"required", {"time_s", "command", "accepted", "reason"}}};
 }
 
+json plan_schema() {
+  const json point = {
+      {"type", "array"}, {"items", {{"type", "number"}}}, {"description", "x, y, z"}};
+  return {{"title", "tava.PlanSummary"},
+          {"description", "A plan the mission took"},
+          {"type", "object"},
+          {"properties",
+           {{"time_s", typed("number", "the mission's clock when it took it")},
+            {"task", typed("string", "the task it serves, or the return")},
+            {"risk", typed("number", "the path's formal risk")},
+            {"reward", typed("number", "the viewpoint's reward")},
+            {"utility", typed("number", "reward / risk")},
+            {"viewpoint", point},
+            {"task_point", point},
+            {"waypoints", typed("integer", "how many")},
+            {"contacts", typed("integer", "tether contacts planned at the last waypoint")}}},
+          {"required", {"time_s", "task", "risk", "reward", "utility", "viewpoint", "waypoints"}}};
+}
+
 ChannelSpec foxglove_channel(const char* topic, FoxgloveType type) {
   return ChannelSpec{topic, foxglove_name(type), "jsonschema", foxglove_schema(type).dump(),
                      "json"};
@@ -74,6 +93,11 @@ const std::vector<ChannelSpec>& live_channels() {
       foxglove_channel("/log", FoxgloveType::kLog),
       ChannelSpec{"/mission/commands", "tava.CommandAnswer", "jsonschema", command_schema().dump(),
                   "json"},
+      foxglove_channel("/uav/pose", FoxgloveType::kPoseInFrame),
+      foxglove_channel("/tether", FoxgloveType::kSceneUpdate),
+      foxglove_channel("/map/scene", FoxgloveType::kSceneUpdate),
+      foxglove_channel("/plan", FoxgloveType::kSceneUpdate),
+      ChannelSpec{"/plan/report", "tava.PlanSummary", "jsonschema", plan_schema().dump(), "json"},
   };
   return channels;
 }
@@ -124,6 +148,53 @@ ChannelMessage message_of(const AnsweredCommand& answered) {
                                        {"command", to_string(answered.command.kind)},
                                        {"accepted", answered.answer.accepted},
                                        {"reason", answered.answer.reason}}};
+}
+
+std::vector<ChannelMessage> messages_of(const UavTruth& truth) {
+  constexpr double kTetherThickness = 0.01;  // m
+  constexpr double kContactDiameter = 0.06;  // m
+  const FoxgloveColor tether_color{0.95, 0.75, 0.1, 1.0};
+  const FoxgloveColor contact_color{0.9, 0.2, 0.2, 1.0};
+  ScenePrimitives tether;
+  if (truth.tether.size() >= 2) {
+    tether.lines.push_back(line_strip(truth.tether, kTetherThickness, tether_color));
+    for (std::size_t n = 1; n + 1 < truth.tether.size(); ++n) {
+      tether.spheres.push_back(sphere_primitive(truth.tether[n], kContactDiameter, contact_color));
+    }
+  }
+  return {
+      {LiveChannel::kPoseTruth, pose_in_frame(truth.time, "world", truth.position, truth.attitude)},
+      {LiveChannel::kTether, scene_update({scene_entity(truth.time, "tether", tether)})}};
+}
+
+std::vector<ChannelMessage> messages_of(const PlannedRoute& plan) {
+  constexpr double kPathThickness = 0.02;  // m
+  constexpr double kMarkDiameter = 0.15;   // m
+  const MissionRoute& route = plan.route;
+  ScenePrimitives primitives;
+  std::vector<Vec3> path;
+  for (const PlannedWaypoint& waypoint : route.waypoints) path.push_back(waypoint.position);
+  if (path.size() >= 2) {
+    primitives.lines.push_back(line_strip(path, kPathThickness, {0.1, 0.8, 0.3, 1.0}));
+  }
+  primitives.spheres.push_back(
+      sphere_primitive(route.viewpoint, kMarkDiameter, {0.2, 0.4, 1.0, 0.8}));
+  primitives.spheres.push_back(
+      sphere_primitive(route.task_point, kMarkDiameter, {0.9, 0.2, 0.8, 0.8}));
+  const auto triple = [](const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); };
+  const std::size_t contacts = route.waypoints.empty() || route.waypoints.back().stack.empty()
+                                   ? 0
+                                   : route.waypoints.back().contact_count();
+  return {{LiveChannel::kPlan, scene_update({scene_entity(plan.time, "plan", primitives)})},
+          {LiveChannel::kPlanReport, json{{"time_s", plan.time},
+                                          {"task", plan.task},
+                                          {"risk", route.risk},
+                                          {"reward", route.reward},
+                                          {"utility", route.utility},
+                                          {"viewpoint", triple(route.viewpoint)},
+                                          {"task_point", triple(route.task_point)},
+                                          {"waypoints", route.waypoints.size()},
+                                          {"contacts", contacts}}}};
 }
 
 }  // namespace tava

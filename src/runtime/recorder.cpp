@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <map>
 
 #include "tava/core/error.hpp"
 #include "tava/runtime/live_channels.hpp"
@@ -26,17 +27,26 @@ struct Pending {
 }  // namespace
 
 Recorder::Recorder(const std::filesystem::path& path, LiveBus& bus,
-                   const std::vector<RecordedFile>& files, const RecorderConfig& config)
+                   const std::vector<RecordedFile>& files,
+                   const std::vector<ChannelMessage>& initial, const RecorderConfig& config)
     : path_(path), config_(config) {
   writer_ = std::make_unique<McapWriter>(path, config.mcap);
   try {
+    std::map<std::string, std::uint16_t> schemas;  // by name: channels of a type share one
     for (const ChannelSpec& channel : live_channels()) {
-      const std::uint16_t schema =
-          writer_->add_schema(channel.schema_name, channel.schema_encoding, channel.schema);
+      auto [known, added] = schemas.try_emplace(channel.schema_name, 0);
+      if (added) {
+        known->second =
+            writer_->add_schema(channel.schema_name, channel.schema_encoding, channel.schema);
+      }
+      const std::uint16_t schema = known->second;
       channel_ids_.push_back(writer_->add_channel(channel.topic, schema, channel.message_encoding));
     }
     for (const RecordedFile& file : files) {
       writer_->attach(file.name, file.media_type, file.data, 0);
+    }
+    for (const auto& [channel, message] : initial) {
+      writer_->write(channel_ids_[static_cast<std::size_t>(channel)], 0, 0, message.dump());
     }
   } catch (const std::runtime_error& failure) {
     throw UsageError(failure.what());  // at the start, before anything flies
@@ -44,6 +54,8 @@ Recorder::Recorder(const std::filesystem::path& path, LiveBus& bus,
   ticks_ = bus.ticks.subscribe(config.queue);
   log_ = bus.log.subscribe(config.queue);
   answers_ = bus.answers.subscribe(config.queue);
+  truth_ = bus.truth.subscribe(config.queue);
+  plans_ = bus.plans.subscribe(config.queue);
   report_.path = path.string();
   thread_ = std::thread([this] { run(); });
 }
@@ -63,12 +75,23 @@ void Recorder::run() {
 
 void Recorder::drain() {
   if (!error_.empty()) return;
-  // Log lines and answers first, ticks last: a line is published after its tick, so every line
-  // taken here has its tick taken too, and no later pass writes an earlier time.
+  // Log lines, answers, plans and truth first, ticks last: each of those is published in a tick's
+  // turn before the next tick, so every one taken here has an earlier or the same tick taken too,
+  // and no later pass writes an earlier time.
   std::vector<Pending> pending;
   for (const MissionLogLine& line : log_->drain()) pending.push_back({line.time, message_of(line)});
   for (const AnsweredCommand& answered : answers_->drain()) {
     pending.push_back({answered.time, message_of(answered)});
+  }
+  for (const PlannedRoute& plan : plans_->drain()) {
+    for (ChannelMessage& message : messages_of(plan)) {
+      pending.push_back({plan.time, std::move(message)});
+    }
+  }
+  for (const UavTruth& truth : truth_->drain()) {
+    for (ChannelMessage& message : messages_of(truth)) {
+      pending.push_back({truth.time, std::move(message)});
+    }
   }
   for (const ControlTick& tick : ticks_->drain()) {
     for (ChannelMessage& message : messages_of(tick)) {
@@ -90,6 +113,8 @@ void Recorder::drain() {
     ticks_.reset();
     log_.reset();
     answers_.reset();
+    truth_.reset();
+    plans_.reset();
   }
 }
 
@@ -103,7 +128,10 @@ RecordingReport Recorder::finish() {
   wake_.notify_all();
   thread_.join();
   drain();
-  if (ticks_) report_.dropped = ticks_->dropped() + log_->dropped() + answers_->dropped();
+  if (ticks_) {
+    report_.dropped = ticks_->dropped() + log_->dropped() + answers_->dropped() +
+                      truth_->dropped() + plans_->dropped();
+  }
   if (error_.empty()) {
     try {
       writer_->close();

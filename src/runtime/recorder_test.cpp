@@ -41,6 +41,7 @@ TEST(Recorder, RecordsEveryTickLineAndAnswerOfAFlight) {
   PlanningWorker worker(routes);
   LiveBus bus;
   const auto ticks = bus.ticks.subscribe(100000);
+  const auto plans = bus.plans.subscribe(100);
   const auto path = scratch("flight");
   Recorder recorder(path, bus, {{"scenario.yaml", "application/yaml", "name: test\n"}});
   ControlLoopConfig config;
@@ -56,6 +57,10 @@ TEST(Recorder, RecordsEveryTickLineAndAnswerOfAFlight) {
   // What the loop published, as the channels' messages.
   std::size_t expected = mission.report().log.size() + timing.commands.size();
   for (const ControlTick& tick : ticks->drain()) expected += messages_of(tick).size();
+  const std::vector<PlannedRoute> taken = plans->drain();
+  ASSERT_EQ(taken.size(), 1U);  // the transit; the return retraces the flown path
+  EXPECT_EQ(taken[0].task, "north");
+  for (const PlannedRoute& plan : taken) expected += messages_of(plan).size();
 
   const ReadMcap read = read_mcap(path.string());
   EXPECT_EQ(read.messages.size(), expected);
@@ -80,6 +85,8 @@ TEST(Recorder, RecordsEveryTickLineAndAnswerOfAFlight) {
   EXPECT_EQ(per_topic["/telemetry"], timing.ticks);
   EXPECT_GT(per_topic["/tf"], 0U);
   EXPECT_EQ(per_topic["/tf"], per_topic["/uav/pose_estimate"]);
+  EXPECT_EQ(per_topic["/plan"], 1U);
+  EXPECT_EQ(per_topic["/plan/report"], 1U);
   std::filesystem::remove(path);
 }
 
@@ -104,7 +111,7 @@ TEST(Recorder, AFullDiskStopsTheRecordingNotThePublisher) {
   config.mcap.zstd_level = 1;
   RecordingReport report;
   {
-    Recorder recorder(path, bus, {}, config);
+    Recorder recorder(path, bus, {}, {}, config);
     for (int i = 0; i < 20000; ++i) {
       ControlTick tick;
       tick.time = 0.05 * i;

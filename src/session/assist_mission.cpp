@@ -16,6 +16,7 @@
 #include "tava/render/mission_figure.hpp"
 #include "tava/runtime/control_loop.hpp"
 #include "tava/runtime/recorder.hpp"
+#include "tava/session/map_scene.hpp"
 #include "tava/session/plan_report.hpp"
 #include "tava/session/scenario_planner.hpp"
 #include "tava/session/task_views.hpp"
@@ -166,6 +167,15 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
   if (settings.speed > 0.0) config.plan_deadline *= settings.speed;
   const double radius = scenario.uav.radius;
 
+  // The recording opens before anything flies, so an unwritable path stops the run first.
+  std::unique_ptr<LiveBus> bus;
+  std::unique_ptr<Recorder> recorder;
+  if (!settings.record.empty()) {
+    bus = std::make_unique<LiveBus>();
+    recorder = std::make_unique<Recorder>(
+        settings.record, *bus, recorded_files(scenario),
+        std::vector<ChannelMessage>{{LiveChannel::kMapScene, map_scene(scenario.map, loaded.map)}});
+  }
   std::vector<LegRecord> records;
   MissionExecutive mission(vehicle.limits(), vehicle.telemetry_period(), config, settings.tasks);
   ClearanceRecord clearance(scenario.uav);
@@ -174,6 +184,9 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
   const auto observe = [&](std::size_t leg, const Telemetry& telemetry,
                            const FollowerStatus& status) {
     trace.add(telemetry, status, sim);
+    if (bus)
+      bus->truth.publish(
+          {sim.time(), sim.true_position(), telemetry.attitude, sim.tether_polyline()});
     // Holds after a fault count; take-off and landing pass the platform by
     // design (the simulator does not count their touches either).
     if (sim.state() == FlightState::kFlying) {
@@ -195,13 +208,6 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
     loop_clock = std::make_unique<WallClock>(settings.speed);
   } else {
     loop_clock = std::make_unique<SimulatedClock>();
-  }
-  // The recording opens before anything flies, so an unwritable path stops the run first.
-  std::unique_ptr<LiveBus> bus;
-  std::unique_ptr<Recorder> recorder;
-  if (!settings.record.empty()) {
-    bus = std::make_unique<LiveBus>();
-    recorder = std::make_unique<Recorder>(settings.record, *bus, recorded_files(scenario));
   }
   ControlLoopConfig loop_config;
   loop_config.period = vehicle.telemetry_period();

@@ -16,7 +16,8 @@ fi
   2>"$work/indoor.log"
 node tests/mcap/check_recording.mjs "$work/indoor.mcap" --expect-topic /tf \
   --expect-topic /uav/pose_estimate --expect-topic /telemetry --expect-topic /log \
-  --expect-topic /mission/commands >"$work/read.json"
+  --expect-topic /mission/commands --expect-topic /uav/pose --expect-topic /tether \
+  --expect-topic /map/scene --expect-topic /plan --expect-topic /plan/report >"$work/read.json"
 node -e '
 const fs = require("fs");
 const report = JSON.parse(fs.readFileSync(process.argv[1])).recording;

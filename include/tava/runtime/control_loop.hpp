@@ -54,11 +54,30 @@ struct MissionLogLine {
   std::string what;
 };
 
-// What the loop publishes.
+// The simulator's ground truth at a tick, published by whoever steps the simulator (there is
+// none on hardware).
+struct UavTruth {
+  double time = 0.0;
+  Vec3 position = Vec3::Zero();
+  Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();
+  std::vector<Vec3> tether;  // the reel, the contacts, the UAV
+};
+
+// A plan the mission took, as published.
+struct PlannedRoute {
+  double time = 0.0;  // the mission's clock when it took it
+  std::string task;
+  MissionRoute route;
+};
+
+// What the live system publishes: the loop its ticks, log lines, answers and plans taken; the
+// simulator's stepper its truth.
 struct LiveBus {
   Topic<ControlTick> ticks;
   Topic<MissionLogLine> log;
   Topic<AnsweredCommand> answers;
+  Topic<UavTruth> truth;
+  Topic<PlannedRoute> plans;
 };
 
 // How a run went: how late ticks started (seconds), plans, commands.
@@ -94,8 +113,9 @@ class ControlLoop {
   // Gives the mission the commands due by `now`: the script's, then those posted.
   void give_commands(MissionExecutive& mission, double now, LoopReport& report);
 
-  // Hands the mission's request to the worker, takes its answer, cancels a plan given up.
-  void exchange_plans(MissionExecutive& mission, LoopReport& timing);
+  // Hands the mission's request to the worker, takes its answer (published at `now` when the
+  // mission takes it), cancels a plan given up.
+  void exchange_plans(MissionExecutive& mission, double now, LoopReport& timing);
 
   Clock& clock_;
   TetheredVehicle& vehicle_;

@@ -7,12 +7,13 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "tava/core/types.hpp"
 
 namespace tava {
 
-enum class FoxgloveType { kFrameTransform, kPoseInFrame, kLog };
+enum class FoxgloveType { kFrameTransform, kPoseInFrame, kLog, kSceneUpdate };
 
 // "foxglove.FrameTransform" and so on: the schema's name in a channel.
 std::string foxglove_name(FoxgloveType type);
@@ -34,5 +35,36 @@ nlohmann::json pose_in_frame(double time, const std::string& frame, const Vec3& 
 // A line of a log from `name` (e.g. "mission").
 nlohmann::json log_line(double time, FoxgloveLogLevel level, const std::string& message,
                         const std::string& name);
+
+// A colour, each channel in [0, 1].
+struct FoxgloveColor {
+  double r = 0.5;
+  double g = 0.5;
+  double b = 0.5;
+  double a = 1.0;
+};
+
+// SceneUpdate's primitives, in `world` (the entity's frame).
+nlohmann::json cube_primitive(const Vec3& center, const Vec3& size, double yaw,
+                              const FoxgloveColor& color);
+nlohmann::json sphere_primitive(const Vec3& center, double diameter, const FoxgloveColor& color);
+// A vertical cylinder: its centre (half way up), diameter and height.
+nlohmann::json cylinder_primitive(const Vec3& center, double diameter, double height,
+                                  const FoxgloveColor& color);
+nlohmann::json line_strip(const std::vector<Vec3>& points, double thickness,
+                          const FoxgloveColor& color);
+
+// The primitives of one entity, by kind.
+struct ScenePrimitives {
+  std::vector<nlohmann::json> cubes;
+  std::vector<nlohmann::json> spheres;
+  std::vector<nlohmann::json> cylinders;
+  std::vector<nlohmann::json> lines;
+};
+
+// An entity in `world` that stays until replaced (an entity with the same id) or deleted.
+nlohmann::json scene_entity(double time, const std::string& id, const ScenePrimitives& primitives);
+// A SceneUpdate that adds or replaces `entities` and deletes none.
+nlohmann::json scene_update(const std::vector<nlohmann::json>& entities);
 
 }  // namespace tava

@@ -20,8 +20,13 @@ enum class LiveChannel : std::size_t {
   kTelemetry,     // /telemetry: tava.Telemetry, the sample, the command sent, the follower
   kLog,           // /log: foxglove.Log, the mission's log
   kCommands,      // /mission/commands: tava.CommandAnswer, each operator command and its answer
+  kPoseTruth,     // /uav/pose: foxglove.PoseInFrame, the simulator's true UAV
+  kTether,        // /tether: foxglove.SceneUpdate, the true tether and its contacts
+  kMapScene,      // /map/scene: foxglove.SceneUpdate, the map's objects (once, at the start)
+  kPlan,          // /plan: foxglove.SceneUpdate, the path flown next, its viewpoint and task
+  kPlanReport,    // /plan/report: tava.PlanSummary, the same plan's task, risk, reward, utility
 };
-inline constexpr std::size_t kLiveChannelCount = 5;
+inline constexpr std::size_t kLiveChannelCount = 10;
 
 struct ChannelSpec {
   std::string topic;
@@ -42,5 +47,9 @@ using ChannelMessage = std::pair<LiveChannel, nlohmann::json>;
 std::vector<ChannelMessage> messages_of(const ControlTick& tick);
 ChannelMessage message_of(const MissionLogLine& line);
 ChannelMessage message_of(const AnsweredCommand& answered);
+// The true pose, and the tether as a line strip with a sphere at each contact.
+std::vector<ChannelMessage> messages_of(const UavTruth& truth);
+// A plan taken: the path as a line strip, spheres at the viewpoint and the task; its summary.
+std::vector<ChannelMessage> messages_of(const PlannedRoute& plan);
 
 }  // namespace tava

@@ -17,6 +17,7 @@
 
 #include "tava/io/mcap_writer.hpp"
 #include "tava/runtime/control_loop.hpp"
+#include "tava/runtime/live_channels.hpp"
 
 namespace tava {
 
@@ -45,10 +46,10 @@ struct RecordingReport {
 class Recorder {
  public:
   // Creates `path` (UsageError when it cannot be written: before anything flies), writes the
-  // schemas, channels and `files`, and starts recording what `bus` publishes. `bus` must
-  // outlive the recorder.
+  // schemas, channels, `files` and the `initial` messages (time 0: the map's scene), and starts
+  // recording what `bus` publishes. `bus` must outlive the recorder.
   Recorder(const std::filesystem::path& path, LiveBus& bus, const std::vector<RecordedFile>& files,
-           const RecorderConfig& config = {});
+           const std::vector<ChannelMessage>& initial = {}, const RecorderConfig& config = {});
   ~Recorder();
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
@@ -69,6 +70,8 @@ class Recorder {
   std::shared_ptr<Subscription<ControlTick>> ticks_;
   std::shared_ptr<Subscription<MissionLogLine>> log_;
   std::shared_ptr<Subscription<AnsweredCommand>> answers_;
+  std::shared_ptr<Subscription<UavTruth>> truth_;
+  std::shared_ptr<Subscription<PlannedRoute>> plans_;
   std::string error_;
 
   std::mutex mutex_;
