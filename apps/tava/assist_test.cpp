@@ -9,6 +9,7 @@
 
 namespace {
 
+using tava::cli_test::kIndoor;
 using tava::cli_test::kSource;
 
 using tava::cli_test::CliTest;
@@ -104,6 +105,36 @@ TEST_F(CliTest, RunFollowsACommandScriptAndRefusesABadOne) {
             std::string::npos)
       << result.err;
   EXPECT_FALSE(std::filesystem::exists(nothing));
+}
+
+// The operator's choices in the indoor mission: a runner-up, another task, and two refusals.
+TEST_F(CliTest, RunTakesAssistAndViewpointChoices) {
+  const std::string script =
+      write("choices.yaml",
+            "commands:\n"
+            "  - {at: 10, command: choose_viewpoint, runner_up: 1}\n"
+            "  - {at: 15, command: assist, task: grasp-sensor}\n"
+            "  - {at: 16, command: assist, task: fly-away}\n"
+            "  - {at: 17, command: choose_viewpoint, viewpoint: [40, 2, 1]}\n")
+          .string();
+  const CommandResult result = tava("run --scenario " + kIndoor +
+                                    " --task pass-gap --speed 0 --hold 20 --commands " + script);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const nlohmann::json report = nlohmann::json::parse(result.out);
+  ASSERT_EQ(report["commands"].size(), 4U);
+  EXPECT_TRUE(report["commands"][0]["accepted"].get<bool>());
+  EXPECT_TRUE(report["commands"][1]["accepted"].get<bool>());
+  EXPECT_NE(report["commands"][2]["reason"].get<std::string>().find("no task 'fly-away'"),
+            std::string::npos);
+  EXPECT_NE(report["commands"][3]["reason"].get<std::string>().find("lies outside the map"),
+            std::string::npos);
+  EXPECT_EQ(report["tasks_served"], nlohmann::json::array({"grasp-sensor"}));
+  EXPECT_EQ(report["outcome"], "completed");  // pass-gap was given up for grasp-sensor
+  EXPECT_EQ(report["collisions"], 0);
+  // The runner-up's plan ranks the views first, then plans to runner-up 1 as a manual view.
+  ASSERT_EQ(report["plans"].size(), 4U);
+  EXPECT_EQ(report["plans"][2]["viewpoint"]["position"],
+            report["plans"][1]["alternatives"][0]["position"]);
 }
 
 TEST_F(CliTest, AssistServesATaskSequenceThenReturnsAndLands) {

@@ -49,8 +49,20 @@ const char* to_string(OperatorCommandKind kind) {
       return "clear_emergency_stop";
     case OperatorCommandKind::kMotorStop:
       return "motor_stop";
+    case OperatorCommandKind::kAssist:
+      return "assist";
+    case OperatorCommandKind::kChooseViewpoint:
+      return "choose_viewpoint";
   }
   return "unknown";
+}
+
+MissionRoute MissionPlanner::plan_view(const std::string& task, const ViewChoice& choice,
+                                       const Vec3& from, const std::atomic<bool>& stop) {
+  if (choice.kind != ViewChoice::Kind::kBest) {
+    throw InfeasibleError("this planner flies to the best viewpoint only");
+  }
+  return plan_to(task, from, stop);
 }
 
 namespace {
@@ -109,7 +121,7 @@ PlanAnswer answer(MissionPlanner& planner, const PlanRequest& request,
   PlanAnswer out;
   out.id = request.id;
   try {
-    out.route = planner.plan_to(request.task, request.from, stop);
+    out.route = planner.plan_view(request.task, request.choice, request.from, stop);
   } catch (const InfeasibleError& error) {
     out.reason = error.what();
   }
@@ -316,6 +328,63 @@ CommandAnswer MissionExecutive::command(const OperatorCommand& command, double n
       start_landing();
       return accept("landing from where it is");
     }
+    case OperatorCommandKind::kAssist:
+    case OperatorCommandKind::kChooseViewpoint: {
+      if (phase_ == Phase::kEmergencyStop) return refuse("emergency stop: clear it first");
+      if (!airborne()) return refuse(not_airborne());
+      const Phase doing = phase_ == Phase::kOperatorHold ? interrupted_ : phase_;
+      if (doing == Phase::kReturn || doing == Phase::kFaultHold) {
+        return refuse("returning: the tasks were given up");
+      }
+      const bool assist = command.kind == OperatorCommandKind::kAssist;
+      if (assist) {
+        const std::string problem =
+            config_.task_problem ? config_.task_problem(command.task) : std::string();
+        if (!problem.empty()) return refuse(problem);
+      } else {
+        const ViewChoice& view = command.view;
+        if (doing != Phase::kPlanning && doing != Phase::kTransit && doing != Phase::kRetrace) {
+          return refuse("no task under way to choose a viewpoint for");
+        }
+        if (view.kind == ViewChoice::Kind::kBest) return refuse("choose a runner-up or a point");
+        if (view.kind == ViewChoice::Kind::kRunnerUp &&
+            (view.runner_up == 0 || view.runner_up > config_.runners_up)) {
+          return refuse(fmt::format("a plan ranks runners-up 1 to {}", config_.runners_up));
+        }
+        if (view.kind == ViewChoice::Kind::kManual && config_.viewpoint_problem) {
+          const std::string problem = config_.viewpoint_problem(view.viewpoint);
+          if (!problem.empty()) {
+            return refuse(fmt::format("the viewpoint ({:.2f}, {:.2f}, {:.2f}) {}",
+                                      view.viewpoint.x(), view.viewpoint.y(), view.viewpoint.z(),
+                                      problem));
+          }
+        }
+      }
+      // The task under way (planned, flown to or held on) is given up for the new one: the
+      // operator's choice, not a task the mission failed (the outcome stays completed).
+      if (assist && (doing == Phase::kPlanning || doing == Phase::kTransit)) {
+        log(now_, fmt::format("{}: given up for {}", task_, command.task));
+      }
+      if (assist) task_ = command.task;
+      choice_ = assist ? ViewChoice{} : command.view;
+      std::string what = fmt::format("serving {} now", task_);
+      if (!assist && command.view.kind == ViewChoice::Kind::kRunnerUp) {
+        what = fmt::format("re-planning {} to runner-up {}", task_, command.view.runner_up);
+      } else if (!assist) {
+        what = fmt::format("re-planning {} to ({:.2f}, {:.2f}, {:.2f})", task_,
+                           command.view.viewpoint.x(), command.view.viewpoint.y(),
+                           command.view.viewpoint.z());
+      }
+      if (doing == Phase::kRetrace) {
+        // The contacts are being relaxed for a plan: that goes on, and the plan is the new one.
+        if (phase_ == Phase::kOperatorHold) resume();
+        return accept(what + " once the tether's contacts are relaxed");
+      }
+      if (phase_ != Phase::kOperatorHold) interrupt();
+      resume_leg_.reset();
+      plan_from_here();
+      return accept(what);
+    }
   }
   return refuse("unknown command");
 }
@@ -323,6 +392,14 @@ CommandAnswer MissionExecutive::command(const OperatorCommand& command, double n
 void MissionExecutive::plan_done(PlanAnswer answer) {
   if (!plan_request_ || answer.id != plan_request_->id) return;
   plan_request_.reset();
+  const bool chosen = choice_.kind != ViewChoice::Kind::kBest;
+  choice_ = ViewChoice{};
+  if (!answer.route && chosen) {
+    log(now_, fmt::format("{}: no safe plan to the chosen viewpoint: {}; planning the best one",
+                          task_, answer.reason));
+    request_plan();
+    return;
+  }
   if (!answer.route) {
     skip_task(std::move(answer.reason));
     return;
@@ -413,6 +490,11 @@ void MissionExecutive::next_task() {
     return;
   }
   task_ = tasks_[next_task_++];
+  choice_ = ViewChoice{};
+  plan_from_here();
+}
+
+void MissionExecutive::plan_from_here() {
   // The planner plans from a straight tether: first relax the contacts along the way back to
   // the last contact-free point of the flown path.
   if (!flown_.empty() && flown_.back().contact_count() > 0 &&
@@ -425,7 +507,7 @@ void MissionExecutive::next_task() {
 void MissionExecutive::request_plan() {
   phase_ = Phase::kPlanning;
   const Vec3 from = flown_.empty() ? config_.hover_point : flown_.back().position;
-  plan_request_ = PlanRequest{++plan_ids_, task_, from, now_};
+  plan_request_ = PlanRequest{++plan_ids_, task_, from, now_, choice_};
 }
 
 void MissionExecutive::skip_task(std::string reason) {

@@ -533,5 +533,160 @@ TEST(MissionExecutive, AFailedTakeOffEndsTheMission) {
   EXPECT_NE(report.reason.find("take-off"), std::string::npos);
 }
 
+// Routes through fixed points, and to a chosen viewpoint: a runner-up k is the best route's
+// end moved k metres along -x; a manual viewpoint is flown to straight from where the plan
+// starts, unless it is `unsafe` (then no safe route).
+class ChoosingRoutes final : public MissionPlanner {
+ public:
+  explicit ChoosingRoutes(std::map<std::string, std::vector<Vec3>> routes)
+      : best_(std::move(routes)) {}
+  MissionRoute plan_to(const std::string& task, const Vec3& from,
+                       const std::atomic<bool>& stop) override {
+    return best_.plan_to(task, from, stop);
+  }
+  MissionRoute plan_view(const std::string& task, const ViewChoice& choice, const Vec3& from,
+                         const std::atomic<bool>& stop) override {
+    MissionRoute route = best_.plan_to(task, from, stop);
+    if (choice.kind == ViewChoice::Kind::kBest) return route;
+    Vec3 target = choice.viewpoint;
+    if (choice.kind == ViewChoice::Kind::kRunnerUp) {
+      target = route.viewpoint - static_cast<double>(choice.runner_up) * Vec3::UnitX();
+    }
+    if (choice.kind == ViewChoice::Kind::kManual && (target - unsafe).norm() < 1e-9) {
+      throw InfeasibleError("no safe route to it");
+    }
+    route.waypoints.resize(1);
+    PlannedWaypoint end = route.waypoints.front();
+    end.position = target;
+    route.waypoints.push_back(end);
+    route.viewpoint = target;
+    return route;
+  }
+  Vec3 unsafe = Vec3::Constant(1e9);
+
+ private:
+  FixedRoutes best_;
+};
+
+const std::map<std::string, std::vector<Vec3>> kTwoTasks = {
+    {"north", {Vec3(0.0, 1.0, 1.5), Vec3(0.0, 2.0, 1.8), Vec3(-1.0, 2.5, 1.8)}},
+    {"east", {Vec3(1.0, 1.0, 1.5), Vec3(1.5, -1.0, 1.5)}}};
+
+bool logged(const MissionReport& report, const std::string& part) {
+  for (const MissionLogEntry& entry : report.log) {
+    if (entry.what.find(part) != std::string::npos) return true;
+  }
+  return false;
+}
+
+// `assist` in transit: the task under way is given up, the new one served, then the rest.
+TEST(OperatorCommands, AssistServesTheNewTaskNowThenTheRest) {
+  Flight flight;
+  ChoosingRoutes planner(kTwoTasks);
+  MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
+                           {"north"});
+  fly_until(flight, mission, planner, kInTransit);
+  OperatorCommand assist(OperatorCommandKind::kAssist);
+  assist.task = "east";
+  const CommandAnswer answered = mission.command(assist, flight.sim.time());
+  EXPECT_TRUE(answered.accepted) << answered.reason;
+  const MissionReport report = fly_to_the_end(flight, mission, planner);
+  EXPECT_EQ(report.tasks_served, std::vector<std::string>{"east"});
+  // North was given up on the operator's word: not a task the mission failed.
+  EXPECT_EQ(report.outcome, MissionOutcome::kCompleted) << report.reason;
+  EXPECT_TRUE(logged(report, "north: given up for east"));
+  EXPECT_TRUE(report.landed);
+}
+
+// Refused commands change nothing: the mission flies exactly as without them.
+TEST(OperatorCommands, RefusedChoicesChangeNothing) {
+  const auto fly = [](bool with_refusals) {
+    Flight flight;
+    flight.config.task_problem = [](const std::string& task) {
+      return task == "north" || task == "east" ? "" : "no task '" + task + "'";
+    };
+    flight.config.viewpoint_problem = [](const Vec3& point) {
+      return point.z() < 0.0 ? std::string("lies outside the map") : std::string();
+    };
+    ChoosingRoutes planner(kTwoTasks);
+    MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
+                             {"north"});
+    if (with_refusals) {
+      OperatorCommand early(OperatorCommandKind::kAssist);
+      early.task = "east";
+      EXPECT_NE(mission.command(early, 0.0).reason.find("not flying yet"), std::string::npos);
+    }
+    fly_until(flight, mission, planner, kInTransit);
+    if (with_refusals) {
+      OperatorCommand unknown(OperatorCommandKind::kAssist);
+      unknown.task = "west";
+      EXPECT_EQ(mission.command(unknown, flight.sim.time()).reason, "no task 'west'");
+      OperatorCommand below(OperatorCommandKind::kChooseViewpoint);
+      below.view.kind = ViewChoice::Kind::kManual;
+      below.view.viewpoint = Vec3(0.0, 1.0, -1.0);
+      EXPECT_EQ(mission.command(below, flight.sim.time()).reason,
+                "the viewpoint (0.00, 1.00, -1.00) lies outside the map");
+      OperatorCommand ranked(OperatorCommandKind::kChooseViewpoint);
+      ranked.view.kind = ViewChoice::Kind::kRunnerUp;
+      for (const std::size_t k : {std::size_t{0}, std::size_t{5}}) {
+        ranked.view.runner_up = k;
+        EXPECT_FALSE(mission.command(ranked, flight.sim.time()).accepted) << k;
+      }
+      OperatorCommand best(OperatorCommandKind::kChooseViewpoint);
+      EXPECT_FALSE(mission.command(best, flight.sim.time()).accepted);
+    }
+    const MissionReport report = fly_to_the_end(flight, mission, planner);
+    return std::make_pair(report, flight.sim.true_position());
+  };
+  const auto [plain, plain_end] = fly(false);
+  const auto [refused, refused_end] = fly(true);
+  EXPECT_EQ(refused.outcome, plain.outcome);
+  EXPECT_EQ(refused.legs.size(), plain.legs.size());
+  EXPECT_EQ(refused_end, plain_end);  // the same flight to the last sample
+}
+
+// A runner-up or a manual viewpoint re-plans the task under way to it.
+TEST(OperatorCommands, ChooseViewpointReplansTheTaskUnderWay) {
+  for (const ViewChoice::Kind kind : {ViewChoice::Kind::kRunnerUp, ViewChoice::Kind::kManual}) {
+    Flight flight;
+    ChoosingRoutes planner(kTwoTasks);
+    MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
+                             {"north"});
+    fly_until(flight, mission, planner, kInTransit);
+    OperatorCommand choose(OperatorCommandKind::kChooseViewpoint);
+    choose.view.kind = kind;
+    choose.view.runner_up = 1;
+    choose.view.viewpoint = Vec3(0.5, 2.0, 1.6);
+    const CommandAnswer answered = mission.command(choose, flight.sim.time());
+    EXPECT_TRUE(answered.accepted) << answered.reason;
+    const MissionReport report = fly_to_the_end(flight, mission, planner);
+    EXPECT_EQ(report.outcome, MissionOutcome::kCompleted) << report.reason;
+    ASSERT_GE(report.legs.size(), 3U);
+    EXPECT_EQ(report.legs[0].execution.outcome, ExecutionOutcome::kInterrupted);
+    const Vec3 expected =
+        kind == ViewChoice::Kind::kManual ? choose.view.viewpoint : Vec3(-2.0, 2.5, 1.8);
+    EXPECT_EQ(report.legs[1].route.viewpoint, expected);
+    EXPECT_EQ(report.legs[1].execution.outcome, ExecutionOutcome::kCompleted);
+  }
+}
+
+// A chosen viewpoint with no safe route: the task's best one is planned instead.
+TEST(OperatorCommands, AChosenViewpointWithoutASafeRouteFallsBackToTheBest) {
+  Flight flight;
+  ChoosingRoutes planner(kTwoTasks);
+  planner.unsafe = Vec3(0.5, 2.0, 1.6);
+  MissionExecutive mission(flight.sim.limits(), flight.sim.telemetry_period(), flight.config,
+                           {"north"});
+  fly_until(flight, mission, planner, kInTransit);
+  OperatorCommand choose(OperatorCommandKind::kChooseViewpoint);
+  choose.view.kind = ViewChoice::Kind::kManual;
+  choose.view.viewpoint = planner.unsafe;
+  EXPECT_TRUE(mission.command(choose, flight.sim.time()).accepted);
+  const MissionReport report = fly_to_the_end(flight, mission, planner);
+  EXPECT_TRUE(logged(report, "no safe plan to the chosen viewpoint: no safe route to it"));
+  EXPECT_EQ(report.tasks_served, std::vector<std::string>{"north"});
+  EXPECT_EQ(report.legs[1].route.viewpoint, Vec3(-1.0, 2.5, 1.8));
+}
+
 }  // namespace
 }  // namespace tava

@@ -39,7 +39,7 @@ class SlowPlanner final : public MissionPlanner {
 };
 
 PlanRequest request(std::uint64_t id, const std::string& task) {
-  return PlanRequest{id, task, Vec3::Zero(), 0.0};
+  return PlanRequest{id, task, Vec3::Zero(), 0.0, ViewChoice{}};
 }
 
 TEST(PlanningWorker, PlansOnItsOwnThreadOneAtATime) {

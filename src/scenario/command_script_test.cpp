@@ -28,6 +28,22 @@ TEST(CommandScript, ReadsCommandsInTimeOrder) {
   EXPECT_TRUE(parse_command_script("commands: []\n", "empty.yaml").empty());
 }
 
+TEST(CommandScript, ReadsAssistAndTheViewpointChoices) {
+  const std::vector<TimedCommand> script = parse_command_script(
+      "commands:\n"
+      "  - {at: 5, command: assist, task: grasp-sensor}\n"
+      "  - {at: 9, command: choose_viewpoint, runner_up: 2}\n"
+      "  - {at: 12, command: choose_viewpoint, viewpoint: [4.95, 2.25, 1.55]}\n",
+      "commands.yaml");
+  ASSERT_EQ(script.size(), 3U);
+  EXPECT_EQ(script[0].command.kind, OperatorCommandKind::kAssist);
+  EXPECT_EQ(script[0].command.task, "grasp-sensor");
+  EXPECT_EQ(script[1].command.view.kind, ViewChoice::Kind::kRunnerUp);
+  EXPECT_EQ(script[1].command.view.runner_up, 2U);
+  EXPECT_EQ(script[2].command.view.kind, ViewChoice::Kind::kManual);
+  EXPECT_EQ(script[2].command.view.viewpoint, Vec3(4.95, 2.25, 1.55));
+}
+
 // Each bad script names the file, the line and the key.
 TEST(CommandScript, BadScriptsAreRefusedWithTheirLine) {
   const std::vector<std::pair<std::string, std::string>> cases = {
@@ -39,6 +55,18 @@ TEST(CommandScript, BadScriptsAreRefusedWithTheirLine) {
       {"commands:\n  - {at: 5, command: land, confirmed: true}\n",
        "s.yaml:2: key 'commands[0].confirmed': only motor_stop"},
       {"commands:\n  - {at: 5, command: hold, speed: 2}\n", "s.yaml:2"},
+      {"commands:\n  - {at: 5, command: assist}\n", "s.yaml:2: key 'commands[0].task'"},
+      {"commands:\n  - {at: 5, command: hold, task: x}\n",
+       "s.yaml:2: key 'commands[0].task': only assist"},
+      {"commands:\n  - {at: 5, command: choose_viewpoint}\n",
+       "s.yaml:2: key 'commands[0].command': choose_viewpoint takes one of"},
+      {"commands:\n  - {at: 5, command: choose_viewpoint, runner_up: 1, viewpoint: [1, 2, 3]}\n",
+       "choose_viewpoint takes one of"},
+      {"commands:\n  - {at: 5, command: choose_viewpoint, runner_up: 0}\n",
+       "s.yaml:2: key 'commands[0].runner_up'"},
+      {"commands:\n  - {at: 5, command: choose_viewpoint, viewpoint: [1, 2]}\n",
+       "s.yaml:2: key 'commands[0].viewpoint'"},
+      {"commands:\n  - {at: 5, command: go, runner_up: 1}\n", "only choose_viewpoint"},
       {"commands:\n  - {command: hold}\n", "s.yaml:2"},
       {"orders: []\n", "s.yaml:1"},
       {"commands: [\n", "s.yaml:"},

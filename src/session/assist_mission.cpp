@@ -138,6 +138,18 @@ MissionConfig mission_config_for(const PlanningSetup& setup, const FlightSetting
   config.executor.follower.contact_feedback.edge = [&loaded](const ContactPoint& contact) {
     return contact_edge_in(loaded.map, contact);
   };
+  // The operator's commands are checked against the scenario before the mission takes them.
+  config.task_problem = [&scenario](const std::string& name) -> std::string {
+    try {
+      find_task_or_fail(scenario, name);
+    } catch (const InputError& error) {
+      return error.message();
+    }
+    return "";
+  };
+  config.viewpoint_problem = [&setup](const Vec3& viewpoint) {
+    return setup.viewpoint_problem(viewpoint);
+  };
   const ScalarField& distance = setup.distance();
   const double radius = scenario.uav.radius;
   config.clearance_at = [&distance, radius](const Vec3& point) {
@@ -165,6 +177,7 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
   // The deadline bounds the planner's work, which takes wall time: on a clock `speed` times
   // faster it is that many clock seconds.
   if (settings.speed > 0.0) config.plan_deadline *= settings.speed;
+  config.runners_up = settings.selection.alternatives;
   const double radius = scenario.uav.radius;
 
   // The recording opens before anything flies, so an unwritable path stops the run first.

@@ -59,21 +59,28 @@ TaskViews PlanningSetup::views_of(const TaskSpec& task) const {
   return views;
 }
 
+std::string PlanningSetup::viewpoint_problem(const Vec3& viewpoint) const {
+  const GridGeometry& geometry = loaded_.map.geometry();
+  const std::optional<Index3> voxel = geometry.voxel_containing(viewpoint);
+  if (!voxel) return "lies outside the map";
+  if (inflated_.blocked[geometry.index(*voxel)] != 0) {
+    return fmt::format("lies within the UAV's radius ({} m) of an obstacle",
+                       loaded_.scenario.uav.radius);
+  }
+  return "";
+}
+
 TaskViews PlanningSetup::manual_view(const TaskSpec& task, const Vec3& viewpoint,
                                      const std::string& option) const {
   const auto clock = std::chrono::steady_clock::now();
+  const std::string problem = viewpoint_problem(viewpoint);
+  if (!problem.empty()) {
+    throw InputError(loaded_.scenario.source,
+                     fmt::format("{} ({:.2f}, {:.2f}, {:.2f}) {}", option, viewpoint.x(),
+                                 viewpoint.y(), viewpoint.z(), problem));
+  }
   const GridGeometry& geometry = loaded_.map.geometry();
   const std::optional<Index3> voxel = geometry.voxel_containing(viewpoint);
-  const std::string where = fmt::format("{} ({:.2f}, {:.2f}, {:.2f})", option, viewpoint.x(),
-                                        viewpoint.y(), viewpoint.z());
-  if (!voxel) {
-    throw InputError(loaded_.scenario.source, where + " lies outside the map");
-  }
-  if (inflated_.blocked[geometry.index(*voxel)] != 0) {
-    throw InputError(loaded_.scenario.source,
-                     fmt::format("{} lies within the UAV's radius ({} m) of an obstacle", where,
-                                 loaded_.scenario.uav.radius));
-  }
   TaskViews views;
   views.model = quality_model_for(loaded_.scenario, task);
   views.quality = compute_quality_map(loaded_.map, inflated_, task.frame(), views.model);

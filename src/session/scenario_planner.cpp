@@ -22,7 +22,37 @@ ScenarioPlanner::ScenarioPlanner(const PlanningSetup& setup,
 MissionRoute ScenarioPlanner::plan_to(const std::string& task_name, const Vec3& from,
                                       const std::atomic<bool>& stop) {
   const TaskSpec& task = find_task_or_fail(setup_.loaded().scenario, task_name);
-  const TaskViews& views = views_of(task);
+  return route_over(task, views_of(task), from, stop);
+}
+
+MissionRoute ScenarioPlanner::plan_view(const std::string& task_name, const ViewChoice& choice,
+                                        const Vec3& from, const std::atomic<bool>& stop) {
+  if (choice.kind == ViewChoice::Kind::kBest) return plan_to(task_name, from, stop);
+  const TaskSpec& task = find_task_or_fail(setup_.loaded().scenario, task_name);
+  Vec3 viewpoint = choice.viewpoint;
+  std::string what = "the chosen viewpoint";
+  if (choice.kind == ViewChoice::Kind::kRunnerUp) {
+    TaskPlan ranked;
+    route_over(task, views_of(task), from, stop, &ranked);
+    if (choice.runner_up == 0 || choice.runner_up > ranked.alternatives.size()) {
+      throw InfeasibleError(fmt::format("no runner-up {}: the plan ranked {}", choice.runner_up,
+                                        ranked.alternatives.size()));
+    }
+    viewpoint = ranked.alternatives[choice.runner_up - 1].candidate.position;
+    what = fmt::format("runner-up {}", choice.runner_up);
+  }
+  TaskViews manual;
+  try {
+    manual = setup_.manual_view(task, viewpoint, what);
+  } catch (const InputError& error) {
+    throw InfeasibleError(error.message());
+  }
+  return route_over(task, manual, from, stop);
+}
+
+MissionRoute ScenarioPlanner::route_over(const TaskSpec& task, const TaskViews& views,
+                                         const Vec3& from, const std::atomic<bool>& stop,
+                                         TaskPlan* plan_out) {
   TaskPlannerConfig config;
   config.selection = selection_;
   config.search.stop = &stop;
@@ -43,6 +73,7 @@ MissionRoute ScenarioPlanner::plan_to(const std::string& task_name, const Vec3& 
   route.risk = plan.breakdown.risk;
   route.reward = plan.best.reward;
   route.utility = plan.best.utility;
+  if (plan_out != nullptr) *plan_out = std::move(plan);
   return route;
 }
 

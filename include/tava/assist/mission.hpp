@@ -31,6 +31,15 @@ struct MissionRoute {
   double utility = 0.0;
 };
 
+// Which of a task's viewpoints a plan goes to: the best by the selection rule, a runner-up of
+// the best, or one the operator gives.
+struct ViewChoice {
+  enum class Kind { kBest, kRunnerUp, kManual };
+  Kind kind = Kind::kBest;
+  std::size_t runner_up = 0;      // kRunnerUp: 1 is the first runner-up
+  Vec3 viewpoint = Vec3::Zero();  // kManual: world frame, metres
+};
+
 // The planner as the mission sees it.
 class MissionPlanner {
  public:
@@ -41,6 +50,10 @@ class MissionPlanner {
   // dropped.
   virtual MissionRoute plan_to(const std::string& task, const Vec3& from,
                                const std::atomic<bool>& stop) = 0;
+  // The same to the viewpoint `choice` names. This default plans to the best one and refuses
+  // the other choices (InfeasibleError): a planner that ranks candidates overrides it.
+  virtual MissionRoute plan_view(const std::string& task, const ViewChoice& choice,
+                                 const Vec3& from, const std::atomic<bool>& stop);
 };
 
 struct MissionConfig {
@@ -58,6 +71,15 @@ struct MissionConfig {
   double collision_risk_seconds = 1.0;
   // The clearance at a point, metres (e.g. from the distance field); empty: no such fault.
   std::function<double(const Vec3&)> clearance_at;
+  // Why the operator's `assist` cannot serve a task (not the scenario's), empty when it can;
+  // empty function: any name is taken (and the planner refuses what it does not know).
+  std::function<std::string(const std::string&)> task_problem;
+  // Why a manual viewpoint cannot be flown to (outside the map, within the UAV's radius of an
+  // obstacle), empty when it can; empty function: none is refused here.
+  std::function<std::string(const Vec3&)> viewpoint_problem;
+  // The runners-up each plan ranks (SelectionConfig::alternatives): the most `choose_viewpoint`
+  // may name.
+  std::size_t runners_up = 4;
   // A plan not answered within this is given up (the task is skipped, as one without a safe
   // route; a late answer is ignored), seconds of the loop's clock. About 3x the slowest plan
   // of the shipped missions (2.13 s: indoor, the paper's grasp-sensor view, with contacts).
@@ -71,6 +93,7 @@ struct PlanRequest {
   std::string task;
   Vec3 from = Vec3::Zero();
   double requested_at = 0.0;  // the loop's clock, seconds
+  ViewChoice choice;          // the best viewpoint unless the operator chose another
 };
 
 // The answer to a PlanRequest: a route, or why there is none.
@@ -156,12 +179,21 @@ enum class OperatorCommandKind {
   kEmergencyStop,       // a latched hold: zero rates until kClearEmergencyStop
   kClearEmergencyStop,  // the latch off: it then holds until go, return or land
   kMotorStop,           // motors off, the UAV falls: only with `confirmed`
+  kAssist,              // serve `task` now (the one under way is given up), then the rest
+  kChooseViewpoint,     // fly the task under way to `view` (a runner-up or a manual point)
 };
 const char* to_string(OperatorCommandKind kind);
 
 struct OperatorCommand {
+  OperatorCommand() = default;
+  // A command by its kind (motor stop with its confirmation): most take nothing more.
+  OperatorCommand(OperatorCommandKind command, bool confirm = false)  // NOLINT(*explicit*)
+      : kind(command), confirmed(confirm) {}
+
   OperatorCommandKind kind = OperatorCommandKind::kHold;
   bool confirmed = false;  // kMotorStop: the operator confirmed that the UAV will fall
+  std::string task;        // kAssist: the scenario's task to serve
+  ViewChoice view;         // kChooseViewpoint: which viewpoint (not kBest)
 };
 
 struct CommandAnswer {
@@ -225,6 +257,9 @@ class MissionExecutive {
   bool airborne() const;
   // Stops the leg or plan under way and keeps what go resumes.
   void interrupt();
+  // Plans task_ (with choice_) from where the UAV is, first relaxing the tether's contacts
+  // along the flown path when it has any.
+  void plan_from_here();
   void resume();
 
   void on_done(const ExecutionResult& result);
@@ -252,6 +287,7 @@ class MissionExecutive {
   double now_ = 0.0;             // the clock of the last step
   std::size_t next_task_ = 0;    // in tasks_
   std::string task_;             // being served
+  ViewChoice choice_;            // for task_'s next plan
   Vec3 look_at_ = Vec3::Zero();  // where the camera looks on the way
   std::optional<PlanRequest> plan_request_;
   std::uint64_t plan_ids_ = 0;

@@ -40,6 +40,9 @@ class PlanningSetup {
   // or within the UAV's radius of an obstacle; `option` names the flag in the message.
   TaskViews manual_view(const TaskSpec& task, const Vec3& viewpoint,
                         const std::string& option) const;
+  // Why `viewpoint` cannot be flown to ("lies outside the map", "lies within the UAV's radius
+  // (0.5 m) of an obstacle"); empty when it can.
+  std::string viewpoint_problem(const Vec3& viewpoint) const;
   // plan_task with the scenario's world and risk model.
   TaskPlan plan(const Vec3& start, const TaskViews& views, const TaskPlannerConfig& config) const;
 

@@ -28,12 +28,21 @@ class ScenarioPlanner final : public MissionPlanner {
   // plan at a time (it caches views and keeps the plans' JSON).
   MissionRoute plan_to(const std::string& task_name, const Vec3& from,
                        const std::atomic<bool>& stop) override;
+  // To runner-up k: the plan ranks the task's views as plan_to does, then plans to the k-th
+  // runner-up's voxel as to a manual viewpoint. To a manual viewpoint: that voxel as the only
+  // candidate. InfeasibleError when there is no such runner-up, the point cannot be flown to, or
+  // no safe route reaches it.
+  MissionRoute plan_view(const std::string& task_name, const ViewChoice& choice, const Vec3& from,
+                         const std::atomic<bool>& stop) override;
 
   // Every plan made so far (docs/formats.md, "tava plan"), in order.
   const nlohmann::json& plans() const { return plans_; }
 
  private:
   const TaskViews& views_of(const TaskSpec& task);
+  // The plan over `views` (kept for the report), as a route.
+  MissionRoute route_over(const TaskSpec& task, const TaskViews& views, const Vec3& from,
+                          const std::atomic<bool>& stop, TaskPlan* plan_out = nullptr);
 
   const PlanningSetup& setup_;
   SelectionConfig selection_;
