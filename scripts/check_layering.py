@@ -23,7 +23,7 @@ ALLOWED = {
     "sim": {"core", "map", "tether", "vehicle"},
     "assist": {"core", "io", "map", "viewpoint", "tether", "risk", "plan", "vehicle"},
     "scenario": {"core", "io", "map", "render", "viewpoint", "tether", "risk", "plan", "vehicle",
-                 "sim", "assist"},
+                 "sim", "assist", "runtime"},
     # The live system: clock, control loop, planning worker, bus, recorder.
     "runtime": {"core", "io", "map", "tether", "vehicle", "assist"},
     # The composition root: what every front end (CLI, server, tests) wires the same way.

@@ -36,6 +36,7 @@ struct AssistOptions {
   double duration = 0.0;      // 0: until the mission ends
   std::string commands;       // a command script; none when empty
   std::string record;         // MCAP recording of the live bus; none when empty
+  std::string tuning;         // a tuning file; the library's defaults when empty
   SelectionConfig selection;  // --rule, --risk-budget, --pareto
   FlightSettings flight;      // localization, hover wander, tensions, plausibility margin
 };
@@ -81,8 +82,9 @@ TelemetryOutage parse_fault(const std::string& text) {
 
 int run_assist(const AssistOptions& options) {
   AssistSettings settings;
-  // Checked before anything is computed: a bad script is bad input, and nothing flies.
+  // Checked before anything is computed: a bad script or tuning is bad input; nothing flies.
   if (!options.commands.empty()) settings.commands = load_command_script(options.commands);
+  if (!options.tuning.empty()) settings.tuning = load_tuning(options.tuning);
   const LoadedMap loaded = load_map(options.scenario);
   settings.tasks = options.tasks;
   for (const std::string& fault : options.faults) settings.outages.push_back(parse_fault(fault));
@@ -147,6 +149,8 @@ void add_mission_command(CLI::App& app, CommandList& commands, const char* name,
       ->check(CLI::Range(0.0, 1e6));
   command->add_option("--commands", options->commands,
                       "command script (YAML): operator commands at times of the clock");
+  command->add_option("--tuning", options->tuning,
+                      "tuning file (YAML): loop, recorder, mission, executor, follower, simulator");
   command->add_option("--record", options->record,
                       "record the live bus to this MCAP file (Foxglove, Lichtblick open it)");
   command->add_option("--fault", options->faults,

@@ -137,6 +137,24 @@ TEST_F(CliTest, RunTakesAssistAndViewpointChoices) {
             report["plans"][1]["alternatives"][0]["position"]);
 }
 
+// A tuning file sets what no option does (here a take-off timeout too short to climb in); a bad
+// one is bad input and nothing flies.
+TEST_F(CliTest, ATuningFileSetsTheMissionsSettings) {
+  const std::string base = "assist --scenario " + kIndoor + " --task pass-gap --tuning ";
+  const std::string hasty = write("hasty.yaml", "executor: {take_off_timeout: 0.5}\n").string();
+  const CommandResult tuned = tava(base + hasty);
+  const nlohmann::json report = nlohmann::json::parse(tuned.out);
+  EXPECT_EQ(report["mission_outcome"], "not_flying") << tuned.err;
+  const std::string typo = write("typo.yaml", "executor:\n  take_of_timeout: 0.5\n").string();
+  const CommandResult refused = tava(base + typo + " --out " + (work_ / "r.json").string());
+  EXPECT_EQ(refused.exit_code, 3);
+  EXPECT_NE(refused.err.find("typo.yaml:2: key 'executor.take_of_timeout': unknown key (did you "
+                             "mean 'take_off_timeout'?)"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(std::filesystem::exists(work_ / "r.json"));
+}
+
 TEST_F(CliTest, AssistServesATaskSequenceThenReturnsAndLands) {
   const std::string scenario = write("room.yaml", assist_room()).string();
   const std::string figure = (work_ / "mission.svg").string();

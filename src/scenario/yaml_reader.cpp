@@ -50,19 +50,18 @@ std::string displayable_key(const std::string& key) {
   return plain ? key : tava::quoted(key);
 }
 
-std::string unknown_key_message(const std::string& key,
-                                std::initializer_list<const char*> allowed) {
+std::string unknown_key_message(const std::string& key, const std::vector<std::string>& allowed) {
   std::string hint;
   std::string list;
-  for (const char* candidate : allowed) {
-    list += (list.empty() ? "" : ", ") + std::string(candidate);
+  for (const std::string& candidate : allowed) {
+    list += (list.empty() ? "" : ", ") + candidate;
     // A near miss (up to two edits, fewer for short keys), or the key without its unit suffix
     // ("yaw" for "yaw_deg").
-    const bool unit_missing = std::string(candidate).rfind(key + "_", 0) == 0;
+    const bool unit_missing = candidate.rfind(key + "_", 0) == 0;
     const bool near_miss = key.size() < 64 && edit_distance(key, candidate) <=
                                                   std::min<std::size_t>(2, key.size() / 2);
     if (hint.empty() && (unit_missing || near_miss)) {
-      hint = std::string(" (did you mean '") + candidate + "'?)";
+      hint = " (did you mean '" + candidate + "'?)";
     }
   }
   return "unknown key" + hint + "; allowed keys here: " + list;
@@ -119,6 +118,10 @@ void YamlReader::expect_map() const {
 }
 
 void YamlReader::expect_keys(std::initializer_list<const char*> allowed) const {
+  expect_keys(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void YamlReader::expect_keys(const std::vector<std::string>& allowed) const {
   expect_map();
   std::map<std::string, int> first_line_of_key;
   for (const auto& entry : node_) {
@@ -127,8 +130,7 @@ void YamlReader::expect_keys(std::initializer_list<const char*> allowed) const {
       key.fail("keys must be plain names, got " + key.describe());
     }
     const std::string& name = entry.first.Scalar();
-    const bool known = std::any_of(allowed.begin(), allowed.end(),
-                                   [&](const char* candidate) { return name == candidate; });
+    const bool known = std::find(allowed.begin(), allowed.end(), name) != allowed.end();
     const YamlReader named(entry.first, child_path(displayable_key(name)), key.line(), source_);
     if (!known) {
       named.fail(unknown_key_message(name, allowed));

@@ -26,6 +26,7 @@ class YamlReader {
   // Mappings. `expect_keys` checks that this is a mapping whose keys are all in `allowed`,
   // each written once; `required` and `optional` then fetch the values.
   void expect_keys(std::initializer_list<const char*> allowed) const;
+  void expect_keys(const std::vector<std::string>& allowed) const;
   bool has(const char* key) const;
   YamlReader required(const char* key) const;
   std::optional<YamlReader> optional(const char* key) const;

@@ -127,10 +127,10 @@ MissionFigureInput figure_of(const LoadedMap& loaded, const InflatedMask& inflat
 }  // namespace
 
 MissionConfig mission_config_for(const PlanningSetup& setup, const FlightSettings& flight,
-                                 double view_hold) {
+                                 double view_hold, const MissionConfig& base) {
   const LoadedMap& loaded = setup.loaded();
   const Scenario& scenario = loaded.scenario;
-  MissionConfig config;
+  MissionConfig config = base;
   config.hover_point = setup.default_start();
   config.max_tether_length = scenario.uav.max_tether_length;
   config.view_hold_seconds = view_hold;
@@ -169,11 +169,13 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
   ScenarioPlanner planner(setup, settings.viewpoints, settings.selection);
 
   const Vec3 reel = scenario.ugv.reel_position();
-  TetheredUavSim sim(loaded.map, reel, scenario.uav.body_radius, scenario.uav.max_tether_length,
-                     scenario.uav.rate_limits(),
-                     sim_config_for(scenario, settings.seed, settings.flight, true));
+  TetheredUavSim sim(
+      loaded.map, reel, scenario.uav.body_radius, scenario.uav.max_tether_length,
+      scenario.uav.rate_limits(),
+      sim_config_for(scenario, settings.seed, settings.flight, true, settings.tuning.sim));
   FaultInjectingVehicle vehicle(sim, settings.outages);
-  MissionConfig config = mission_config_for(setup, settings.flight, settings.view_hold);
+  MissionConfig config =
+      mission_config_for(setup, settings.flight, settings.view_hold, settings.tuning.mission);
   // The deadline bounds the planner's work, which takes wall time: on a clock `speed` times
   // faster it is that many clock seconds.
   if (settings.speed > 0.0) config.plan_deadline *= settings.speed;
@@ -187,7 +189,8 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
     bus = std::make_unique<LiveBus>();
     recorder = std::make_unique<Recorder>(
         settings.record, *bus, recorded_files(scenario),
-        std::vector<ChannelMessage>{{LiveChannel::kMapScene, map_scene(scenario.map, loaded.map)}});
+        std::vector<ChannelMessage>{{LiveChannel::kMapScene, map_scene(scenario.map, loaded.map)}},
+        settings.tuning.recorder);
   }
   std::vector<LegRecord> records;
   MissionExecutive mission(vehicle.limits(), vehicle.telemetry_period(), config, settings.tasks);
@@ -222,7 +225,7 @@ AssistResult fly_assist_mission(const PlanningSetup& setup, const AssistSettings
   } else {
     loop_clock = std::make_unique<SimulatedClock>();
   }
-  ControlLoopConfig loop_config;
+  ControlLoopConfig loop_config = settings.tuning.loop;
   loop_config.period = vehicle.telemetry_period();
   loop_config.max_duration = settings.max_duration;
   loop_config.commands = settings.commands;

@@ -32,8 +32,8 @@ const char* localization_name(LocalizationModel model) {
 }
 
 SimConfig sim_config_for(const Scenario& scenario, std::uint64_t seed,
-                         const FlightSettings& settings, bool contact_slip) {
-  SimConfig config;
+                         const FlightSettings& settings, bool contact_slip, const SimConfig& base) {
+  SimConfig config = base;
   config.seed = seed;
   config.hover_wander = settings.hover_wander;
   config.horizontal_tension = settings.sim_tension;

@@ -13,6 +13,7 @@
 
 #include "tava/assist/mission.hpp"
 #include "tava/core/error.hpp"
+#include "tava/scenario/tuning.hpp"
 #include "tava/session/flight_setup.hpp"
 #include "tava/session/loaded_map.hpp"
 #include "tava/session/planning_setup.hpp"
@@ -36,6 +37,7 @@ struct AssistSettings {
   std::vector<TimedCommand> commands;  // operator commands at times of the clock
   SelectionConfig selection;           // how each task's viewpoint is chosen
   std::string record;                  // MCAP file of the live bus; empty: no recording
+  Tuning tuning;  // loop, recorder, mission, executor, follower and simulator settings
 };
 
 struct AssistResult {
@@ -49,11 +51,12 @@ struct AssistResult {
   std::string reason;   // what went wrong, when something did
 };
 
-// The mission's configuration for the scenario: hover point, tether length, view hold, the
-// executor from `flight`, contact feedback from the map's edges, and the collision-risk fault
-// on the distance field less the flight tolerance. `setup` must outlive it.
+// The mission's configuration for the scenario: `base` (a tuning file's, or the defaults)
+// with the hover point, tether length, view hold, the executor from `flight`, contact feedback
+// from the map's edges, the collision-risk fault on the distance field less the flight
+// tolerance, and the checks of the operator's tasks and viewpoints. `setup` must outlive it.
 MissionConfig mission_config_for(const PlanningSetup& setup, const FlightSettings& flight,
-                                 double view_hold);
+                                 double view_hold, const MissionConfig& base = {});
 
 // Flies the mission. InputError (before anything flies) for an unknown task or a manual
 // viewpoint outside the map or within the UAV's radius of an obstacle; UsageError when the trace

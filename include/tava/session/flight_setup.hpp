@@ -38,10 +38,12 @@ struct FlightSettings {
 const std::map<std::string, LocalizationModel>& localization_names();
 const char* localization_name(LocalizationModel model);
 
-// The simulator's settings for a scenario: seed, hover disturbance, tether tension, contact
-// slip, and the scenario's hover height as the take-off height.
+// The simulator's settings for a scenario: `base` (a tuning file's, or the defaults) with the
+// seed, hover disturbance, tether tension, contact slip, and the scenario's hover height as the
+// take-off height.
 SimConfig sim_config_for(const Scenario& scenario, std::uint64_t seed,
-                         const FlightSettings& settings, bool contact_slip);
+                         const FlightSettings& settings, bool contact_slip,
+                         const SimConfig& base = {});
 
 // The executor's primitive, localization model, tension prior, wander contacts and
 // plausibility rule from the settings.

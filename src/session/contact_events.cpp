@@ -1,10 +1,10 @@
-#include "contact_events.hpp"
+#include "tava/session/contact_events.hpp"
 
 #include <fmt/format.h>
 
-#include "cli_common.hpp"
+#include "tava/session/json_of.hpp"
 
-namespace tava::cli {
+namespace tava {
 
 const char* to_string(ContactEvent::Kind kind) {
   return kind == ContactEvent::Kind::kPush ? "push" : "pop";
@@ -40,4 +40,4 @@ nlohmann::json failure_json(const ContactPlanAttempt& attempt, const std::string
           {"message", *failure_message(attempt, source, lines)}};
 }
 
-}  // namespace tava::cli
+}  // namespace tava

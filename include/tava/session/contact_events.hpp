@@ -10,7 +10,7 @@
 #include "tava/map/voxel_map.hpp"
 #include "tava/tether/contact_planner.hpp"
 
-namespace tava::cli {
+namespace tava {
 
 // "push" or "pop".
 const char* to_string(ContactEvent::Kind kind);
@@ -32,4 +32,4 @@ std::optional<std::string> failure_message(const ContactPlanAttempt& attempt,
 nlohmann::json failure_json(const ContactPlanAttempt& attempt, const std::string& source,
                             const std::vector<int>& lines);
 
-}  // namespace tava::cli
+}  // namespace tava
