@@ -356,4 +356,12 @@ double path_cost(const VoxelMap& map, const Vec3& reel, const std::vector<Index3
   return total;
 }
 
+double path_length(const std::vector<FieldState>& path) {
+  double length = 0.0;
+  for (std::size_t n = 1; n < path.size(); ++n) {
+    length += (path[n].position - path[n - 1].position).norm();
+  }
+  return length;
+}
+
 }  // namespace tava

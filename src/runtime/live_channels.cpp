@@ -1,5 +1,7 @@
 #include "tava/runtime/live_channels.hpp"
 
+#include <algorithm>
+
 #include "tava/runtime/foxglove_messages.hpp"
 
 namespace tava {
@@ -78,6 +80,35 @@ json plan_schema() {
           {"required", {"time_s", "task", "risk", "reward", "utility", "viewpoint", "waypoints"}}};
 }
 
+json pareto_schema() {
+  const json point = {
+      {"type", "array"}, {"items", {{"type", "number"}}}, {"description", "x, y, z"}};
+  const json candidate = {{"type", "object"},
+                          {"properties",
+                           {{"position", point},
+                            {"reward", typed("number", "the viewpoint's reward")},
+                            {"risk", typed("number", "of its minimum-risk path")},
+                            {"utility", typed("number", "reward / risk")},
+                            {"path_length_m", typed("number", "of its path, m")}}}};
+  return {{"title", "tava.ParetoFront"},
+          {"description", "The candidates no other beats in both reward and risk, by risk"},
+          {"type", "object"},
+          {"properties",
+           {{"time_s", typed("number", "the mission's clock when the plan was taken")},
+            {"task", typed("string", "the task")},
+            {"front", {{"type", "array"}, {"items", candidate}}}}},
+          {"required", {"time_s", "task", "front"}}};
+}
+
+json candidate_json(const RouteCandidate& candidate) {
+  return {{"position",
+           json::array({candidate.position.x(), candidate.position.y(), candidate.position.z()})},
+          {"reward", candidate.reward},
+          {"risk", candidate.risk},
+          {"utility", candidate.utility},
+          {"path_length_m", candidate.path_length}};
+}
+
 ChannelSpec foxglove_channel(const char* topic, FoxgloveType type) {
   return ChannelSpec{topic, foxglove_name(type), "jsonschema", foxglove_schema(type).dump(),
                      "json"};
@@ -98,6 +129,9 @@ const std::vector<ChannelSpec>& live_channels() {
       foxglove_channel("/map/scene", FoxgloveType::kSceneUpdate),
       foxglove_channel("/plan", FoxgloveType::kSceneUpdate),
       ChannelSpec{"/plan/report", "tava.PlanSummary", "jsonschema", plan_schema().dump(), "json"},
+      foxglove_channel("/candidates", FoxgloveType::kSceneUpdate),
+      ChannelSpec{"/candidates/pareto", "tava.ParetoFront", "jsonschema", pareto_schema().dump(),
+                  "json"},
   };
   return channels;
 }
@@ -185,16 +219,36 @@ std::vector<ChannelMessage> messages_of(const PlannedRoute& plan) {
   const std::size_t contacts = route.waypoints.empty() || route.waypoints.back().stack.empty()
                                    ? 0
                                    : route.waypoints.back().contact_count();
-  return {{LiveChannel::kPlan, scene_update({scene_entity(plan.time, "plan", primitives)})},
-          {LiveChannel::kPlanReport, json{{"time_s", plan.time},
-                                          {"task", plan.task},
-                                          {"risk", route.risk},
-                                          {"reward", route.reward},
-                                          {"utility", route.utility},
-                                          {"viewpoint", triple(route.viewpoint)},
-                                          {"task_point", triple(route.task_point)},
-                                          {"waypoints", route.waypoints.size()},
-                                          {"contacts", contacts}}}};
+  // The ranked viewpoints, the best green, the lowest utility red.
+  ScenePrimitives ranked;
+  double low = 0.0;
+  double high = 0.0;
+  for (std::size_t n = 0; n < route.ranked.size(); ++n) {
+    low = n == 0 ? route.ranked[n].utility : std::min(low, route.ranked[n].utility);
+    high = n == 0 ? route.ranked[n].utility : std::max(high, route.ranked[n].utility);
+  }
+  for (const RouteCandidate& candidate : route.ranked) {
+    const double good = high > low ? (candidate.utility - low) / (high - low) : 1.0;
+    ranked.spheres.push_back(
+        sphere_primitive(candidate.position, 0.1, {1.0 - good, good, 0.1, 0.9}));
+  }
+  json front = json::array();
+  for (const RouteCandidate& candidate : route.pareto_front) {
+    front.push_back(candidate_json(candidate));
+  }
+  return {
+      {LiveChannel::kPlan, scene_update({scene_entity(plan.time, "plan", primitives)})},
+      {LiveChannel::kCandidates, scene_update({scene_entity(plan.time, "candidates", ranked)})},
+      {LiveChannel::kPareto, json{{"time_s", plan.time}, {"task", plan.task}, {"front", front}}},
+      {LiveChannel::kPlanReport, json{{"time_s", plan.time},
+                                      {"task", plan.task},
+                                      {"risk", route.risk},
+                                      {"reward", route.reward},
+                                      {"utility", route.utility},
+                                      {"viewpoint", triple(route.viewpoint)},
+                                      {"task_point", triple(route.task_point)},
+                                      {"waypoints", route.waypoints.size()},
+                                      {"contacts", contacts}}}};
 }
 
 }  // namespace tava

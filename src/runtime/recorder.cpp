@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <map>
 
 #include "tava/core/error.hpp"
@@ -18,11 +19,6 @@ namespace {
 std::uint64_t nanoseconds(double seconds) {
   return seconds > 0.0 ? static_cast<std::uint64_t>(std::llround(seconds * 1e9)) : 0;
 }
-
-struct Pending {
-  double time = 0.0;
-  ChannelMessage message;
-};
 
 }  // namespace
 
@@ -73,43 +69,56 @@ void Recorder::run() {
   }
 }
 
-void Recorder::drain() {
+void Recorder::drain(bool last) {
   if (!error_.empty()) return;
-  // Log lines, answers, plans and truth first, ticks last: each of those is published in a tick's
-  // turn before the next tick, so every one taken here has an earlier or the same tick taken too,
-  // and no later pass writes an earlier time.
-  std::vector<Pending> pending;
-  for (const MissionLogLine& line : log_->drain()) pending.push_back({line.time, message_of(line)});
+  // A tick's messages are published in its turn: its answers and the simulator's truth before
+  // the tick, its log lines and the plan it took after, all before the next tick. So once tick
+  // K is taken (ticks first), everything at the time of the tick before it has been published
+  // and is taken below: that time is how far this pass may write, and the rest waits, so that
+  // no later pass writes an earlier time.
+  const std::vector<ControlTick> ticks = ticks_->drain();
+  if (!ticks.empty()) {
+    if (ticks.size() >= 2) {
+      complete_until_ = ticks[ticks.size() - 2].time;
+    } else if (last_tick_) {
+      complete_until_ = *last_tick_;
+    }
+    last_tick_ = ticks.back().time;
+  }
+  for (const MissionLogLine& line : log_->drain()) held_.push_back({line.time, message_of(line)});
   for (const AnsweredCommand& answered : answers_->drain()) {
-    pending.push_back({answered.time, message_of(answered)});
+    held_.push_back({answered.time, message_of(answered)});
   }
   for (const PlannedRoute& plan : plans_->drain()) {
-    for (ChannelMessage& message : messages_of(plan)) {
-      pending.push_back({plan.time, std::move(message)});
-    }
+    for (ChannelMessage& message : messages_of(plan))
+      held_.push_back({plan.time, std::move(message)});
   }
   for (const UavTruth& truth : truth_->drain()) {
     for (ChannelMessage& message : messages_of(truth)) {
-      pending.push_back({truth.time, std::move(message)});
+      held_.push_back({truth.time, std::move(message)});
     }
   }
-  for (const ControlTick& tick : ticks_->drain()) {
-    for (ChannelMessage& message : messages_of(tick)) {
-      pending.push_back({tick.time, std::move(message)});
-    }
+  for (const ControlTick& tick : ticks) {
+    for (ChannelMessage& message : messages_of(tick))
+      held_.push_back({tick.time, std::move(message)});
   }
-  std::stable_sort(pending.begin(), pending.end(),
-                   [](const Pending& a, const Pending& b) { return a.time < b.time; });
+  std::stable_sort(held_.begin(), held_.end(),
+                   [](const Held& a, const Held& b) { return a.time < b.time; });
+  std::size_t written = 0;
   try {
-    for (const Pending& item : pending) {
+    for (; written < held_.size(); ++written) {
+      const Held& item = held_[written];
+      if (!last && !(item.time <= complete_until_)) break;
       const std::uint64_t time = nanoseconds(item.time);
       writer_->write(channel_ids_[static_cast<std::size_t>(item.message.first)], time, time,
                      item.message.second.dump());
     }
+    held_.erase(held_.begin(), held_.begin() + static_cast<std::ptrdiff_t>(written));
   } catch (const std::exception& failure) {
     error_ = failure.what();
     spdlog::error("recording stopped: {}", error_);
     // Nothing more is recorded; releasing the queues lets the loop publish to no one.
+    held_.clear();
     ticks_.reset();
     log_.reset();
     answers_.reset();
@@ -127,7 +136,7 @@ RecordingReport Recorder::finish() {
   }
   wake_.notify_all();
   thread_.join();
-  drain();
+  drain(true);
   if (ticks_) {
     report_.dropped = ticks_->dropped() + log_->dropped() + answers_->dropped() +
                       truth_->dropped() + plans_->dropped();

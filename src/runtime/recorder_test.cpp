@@ -90,6 +90,47 @@ TEST(Recorder, RecordsEveryTickLineAndAnswerOfAFlight) {
   std::filesystem::remove(path);
 }
 
+// The bus published in the loop's order (answers and truth, the tick, its log line and plan)
+// while the recorder drains as often as it can: whatever the interleaving, every message is
+// written once and no time goes back.
+TEST(Recorder, TimesNeverGoBackHoweverTheDrainsInterleave) {
+  const auto path = scratch("interleaved");
+  LiveBus bus;
+  RecorderConfig config;
+  config.drain_period = 0.0001;
+  std::size_t expected = 0;
+  {
+    Recorder recorder(path, bus, {}, {}, config);
+    for (int n = 0; n < 3000; ++n) {
+      const double time = 0.05 * n;
+      if (n % 7 == 0) {
+        bus.answers.publish(AnsweredCommand{time, OperatorCommand(OperatorCommandKind::kHold), {}});
+        ++expected;
+      }
+      bus.truth.publish(UavTruth{time, Vec3::Zero(), Eigen::Quaterniond::Identity(), {}});
+      ControlTick tick;
+      tick.time = time;
+      bus.ticks.publish(tick);
+      bus.log.publish(MissionLogLine{time, "line"});
+      if (n % 11 == 0) {
+        PlannedRoute plan{time, "task", {}};
+        bus.plans.publish(plan);
+        expected += messages_of(plan).size();
+      }
+      expected += 2 + messages_of(tick).size() + 1;  // truth's two, the tick's, the line
+    }
+    const RecordingReport report = recorder.finish();
+    EXPECT_EQ(report.dropped, 0U);
+    EXPECT_EQ(report.messages, expected);
+  }
+  const ReadMcap read = read_mcap(path.string());
+  ASSERT_EQ(read.messages.size(), expected);
+  for (std::size_t n = 1; n < read.messages.size(); ++n) {
+    ASSERT_GE(read.messages[n].log_time, read.messages[n - 1].log_time) << n;
+  }
+  std::filesystem::remove(path);
+}
+
 TEST(Recorder, AnUnwritablePathIsRefusedBeforeAnythingFlies) {
   LiveBus bus;
   EXPECT_THROW(Recorder("/nonexistent-folder/r.mcap", bus, {}), UsageError);

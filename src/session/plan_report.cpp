@@ -8,14 +8,6 @@ nlohmann::json json_of(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
 namespace {
 
-double path_length(const std::vector<FieldState>& path) {
-  double length = 0.0;
-  for (std::size_t n = 1; n < path.size(); ++n) {
-    length += (path[n].position - path[n - 1].position).norm();
-  }
-  return length;
-}
-
 nlohmann::json choice_json(const ViewpointChoice& choice) {
   return {{"position", json_of(choice.candidate.position)},
           {"reward", choice.reward},

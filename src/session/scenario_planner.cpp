@@ -73,6 +73,16 @@ MissionRoute ScenarioPlanner::route_over(const TaskSpec& task, const TaskViews& 
   route.risk = plan.breakdown.risk;
   route.reward = plan.best.reward;
   route.utility = plan.best.utility;
+  const auto candidate_of = [](const ViewpointChoice& choice) {
+    return RouteCandidate{choice.candidate.position, choice.reward, choice.risk, choice.utility,
+                          path_length(choice.path)};
+  };
+  route.ranked.push_back(candidate_of(plan.best));
+  for (const ViewpointChoice& choice : plan.alternatives)
+    route.ranked.push_back(candidate_of(choice));
+  for (const ViewpointChoice& choice : plan.pareto_front) {
+    route.pareto_front.push_back(candidate_of(choice));
+  }
   if (plan_out != nullptr) *plan_out = std::move(plan);
   return route;
 }

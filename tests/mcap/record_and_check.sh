@@ -11,13 +11,14 @@ if [ ! -d node_modules/@mcap/core ]; then
   echo "record_and_check: node_modules/@mcap/core is missing: run scripts/setup (npm ci)" >&2
   exit 1
 fi
-"$tava" run --scenario scenarios/indoor-mockup.yaml --task pass-gap --speed 0 --hold 5 \
+"$tava" run --scenario scenarios/indoor-mockup.yaml --task pass-gap --speed 0 --hold 5 --pareto \
   --commands tests/mcap/hold-and-go.yaml --record "$work/indoor.mcap" --out "$work/indoor.json" \
   2>"$work/indoor.log"
 node tests/mcap/check_recording.mjs "$work/indoor.mcap" --expect-topic /tf \
   --expect-topic /uav/pose_estimate --expect-topic /telemetry --expect-topic /log \
   --expect-topic /mission/commands --expect-topic /uav/pose --expect-topic /tether \
-  --expect-topic /map/scene --expect-topic /plan --expect-topic /plan/report >"$work/read.json"
+  --expect-topic /map/scene --expect-topic /plan --expect-topic /plan/report \
+  --expect-topic /candidates --expect-topic /candidates/pareto >"$work/read.json"
 node -e '
 const fs = require("fs");
 const report = JSON.parse(fs.readFileSync(process.argv[1])).recording;

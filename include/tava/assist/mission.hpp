@@ -22,6 +22,15 @@
 namespace tava {
 
 // A planned leg to a task's viewpoint.
+// A viewpoint the planner weighed, as the operator sees it.
+struct RouteCandidate {
+  Vec3 position = Vec3::Zero();
+  double reward = 0.0;
+  double risk = 0.0;  // of its minimum-risk path
+  double utility = 0.0;
+  double path_length = 0.0;  // m
+};
+
 struct MissionRoute {
   std::vector<PlannedWaypoint> waypoints;  // from plan_contacts: first = where it starts
   Vec3 viewpoint = Vec3::Zero();
@@ -29,6 +38,11 @@ struct MissionRoute {
   double risk = 0.0;
   double reward = 0.0;
   double utility = 0.0;
+  // The plan's ranking, best first (the route's viewpoint, then its runners-up), and the
+  // candidates' reward-risk Pareto front by increasing risk when it was asked for; empty from a
+  // planner that ranks nothing.
+  std::vector<RouteCandidate> ranked;
+  std::vector<RouteCandidate> pareto_front;
 };
 
 // Which of a task's viewpoints a plan goes to: the best by the selection rule, a runner-up of

@@ -82,6 +82,9 @@ struct FieldState {
   Vec3 anchor = Vec3::Zero();  // the active anchor of the tether here
 };
 
+// The length of a path through states' voxel centres, metres.
+double path_length(const std::vector<FieldState>& path);
+
 class RiskField {
  public:
   RiskField() = default;

@@ -25,8 +25,10 @@ enum class LiveChannel : std::size_t {
   kMapScene,      // /map/scene: foxglove.SceneUpdate, the map's objects (once, at the start)
   kPlan,          // /plan: foxglove.SceneUpdate, the path flown next, its viewpoint and task
   kPlanReport,    // /plan/report: tava.PlanSummary, the same plan's task, risk, reward, utility
+  kCandidates,    // /candidates: foxglove.SceneUpdate, the plan's ranked viewpoints by utility
+  kPareto,        // /candidates/pareto: tava.ParetoFront, the candidates' reward-risk front
 };
-inline constexpr std::size_t kLiveChannelCount = 10;
+inline constexpr std::size_t kLiveChannelCount = 12;
 
 struct ChannelSpec {
   std::string topic;
@@ -49,7 +51,8 @@ ChannelMessage message_of(const MissionLogLine& line);
 ChannelMessage message_of(const AnsweredCommand& answered);
 // The true pose, and the tether as a line strip with a sphere at each contact.
 std::vector<ChannelMessage> messages_of(const UavTruth& truth);
-// A plan taken: the path as a line strip, spheres at the viewpoint and the task; its summary.
+// A plan taken: the path as a line strip, spheres at the viewpoint and the task; its summary;
+// its ranked viewpoints as spheres coloured by utility; its Pareto front (empty unless asked).
 std::vector<ChannelMessage> messages_of(const PlannedRoute& plan);
 
 }  // namespace tava

@@ -9,8 +9,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -60,8 +62,14 @@ class Recorder {
 
  private:
   void run();
-  // Writes every queued message; false once the recording has failed.
-  void drain();
+  // Takes every queued message and writes those whose time is complete; `last`: all of them.
+  void drain(bool last = false);
+
+  // A message taken from the bus, waiting until every message of its time has been taken.
+  struct Held {
+    double time = 0.0;
+    ChannelMessage message;
+  };
 
   std::filesystem::path path_;
   RecorderConfig config_;
@@ -73,6 +81,10 @@ class Recorder {
   std::shared_ptr<Subscription<UavTruth>> truth_;
   std::shared_ptr<Subscription<PlannedRoute>> plans_;
   std::string error_;
+  std::vector<Held> held_;
+  std::optional<double> last_tick_;  // the time of the newest tick taken
+  // Every message up to this time has been taken.
+  double complete_until_ = -std::numeric_limits<double>::infinity();
 
   std::mutex mutex_;
   std::condition_variable wake_;
