@@ -360,9 +360,10 @@ CommandAnswer MissionExecutive::command(const OperatorCommand& command, double n
           }
         }
       }
-      // The task under way (planned, flown to or held on) is given up for the new one: the
-      // operator's choice, not a task the mission failed (the outcome stays completed).
-      if (assist && (doing == Phase::kPlanning || doing == Phase::kTransit)) {
+      // The task under way (relaxed for, planned, flown to or held on) is given up for the new
+      // one: the operator's choice, not a task the mission failed (the outcome stays completed).
+      if (assist &&
+          (doing == Phase::kRetrace || doing == Phase::kPlanning || doing == Phase::kTransit)) {
         log(now_, fmt::format("{}: given up for {}", task_, command.task));
       }
       if (assist) task_ = command.task;
