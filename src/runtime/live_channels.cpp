@@ -13,6 +13,12 @@ json typed(const char* type, const char* description) {
   return {{"type", type}, {"description", description}};
 }
 
+// A point as [x, y, z], and its schema.
+json point_schema() {
+  return {{"type", "array"}, {"items", {{"type", "number"}}}, {"description", "x, y, z"}};
+}
+json point_json(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+
 json telemetry_schema() {
   const json rate = typed("number", "m/s for the length, rad/s for the rest");
   return {{"title", "tava.Telemetry"},
@@ -62,8 +68,6 @@ json command_schema() {
 }
 
 json plan_schema() {
-  const json point = {
-      {"type", "array"}, {"items", {{"type", "number"}}}, {"description", "x, y, z"}};
   return {{"title", "tava.PlanSummary"},
           {"description", "A plan the mission took"},
           {"type", "object"},
@@ -73,19 +77,17 @@ json plan_schema() {
             {"risk", typed("number", "the path's formal risk")},
             {"reward", typed("number", "the viewpoint's reward")},
             {"utility", typed("number", "reward / risk")},
-            {"viewpoint", point},
-            {"task_point", point},
+            {"viewpoint", point_schema()},
+            {"task_point", point_schema()},
             {"waypoints", typed("integer", "how many")},
             {"contacts", typed("integer", "tether contacts planned at the last waypoint")}}},
           {"required", {"time_s", "task", "risk", "reward", "utility", "viewpoint", "waypoints"}}};
 }
 
 json pareto_schema() {
-  const json point = {
-      {"type", "array"}, {"items", {{"type", "number"}}}, {"description", "x, y, z"}};
   const json candidate = {{"type", "object"},
                           {"properties",
-                           {{"position", point},
+                           {{"position", point_schema()},
                             {"reward", typed("number", "the viewpoint's reward")},
                             {"risk", typed("number", "of its minimum-risk path")},
                             {"utility", typed("number", "reward / risk")},
@@ -101,8 +103,7 @@ json pareto_schema() {
 }
 
 json candidate_json(const RouteCandidate& candidate) {
-  return {{"position",
-           json::array({candidate.position.x(), candidate.position.y(), candidate.position.z()})},
+  return {{"position", point_json(candidate.position)},
           {"reward", candidate.reward},
           {"risk", candidate.risk},
           {"utility", candidate.utility},
@@ -215,7 +216,6 @@ std::vector<ChannelMessage> messages_of(const PlannedRoute& plan) {
       sphere_primitive(route.viewpoint, kMarkDiameter, {0.2, 0.4, 1.0, 0.8}));
   primitives.spheres.push_back(
       sphere_primitive(route.task_point, kMarkDiameter, {0.9, 0.2, 0.8, 0.8}));
-  const auto triple = [](const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); };
   const std::size_t contacts = route.waypoints.empty() || route.waypoints.back().stack.empty()
                                    ? 0
                                    : route.waypoints.back().contact_count();
@@ -245,8 +245,8 @@ std::vector<ChannelMessage> messages_of(const PlannedRoute& plan) {
                                       {"risk", route.risk},
                                       {"reward", route.reward},
                                       {"utility", route.utility},
-                                      {"viewpoint", triple(route.viewpoint)},
-                                      {"task_point", triple(route.task_point)},
+                                      {"viewpoint", point_json(route.viewpoint)},
+                                      {"task_point", point_json(route.task_point)},
                                       {"waypoints", route.waypoints.size()},
                                       {"contacts", contacts}}}};
 }
